@@ -1,0 +1,56 @@
+# Test suites. GoogleTest for core/io (label unit or integration), Qt Test for ui (label gui,
+# run under Xvfb by tests/run-gui-test.sh). Every .cpp in a suite's folder belongs to it.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# sins_add_gtest_suite(<target> <label> <folder> <libraries...>)
+function(sins_add_gtest_suite target label folder)
+  file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT _sources)
+    return()
+  endif()
+  add_executable(${target} ${_sources})
+  sins_target_options(${target})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
+    SINS_SHARED_DATA_DIR="${SINS_SHARED_DATA_DIR}"
+    SINS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    SINS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${target}
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS ${label}
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+sins_add_gtest_suite(sins_core_tests unit core sins_core)
+sins_add_gtest_suite(sins_wire_tests unit wire sins_wire)
+
+if(SINS_WITH_QT)
+  sins_add_gtest_suite(sins_io_tests unit io sins_io)
+  sins_add_gtest_suite(sins_headless_tests unit headless sins_headless)
+  sins_add_gtest_suite(sins_integration_tests integration integration sins_headless)
+  # The integration tests drive the real executables.
+  if(TARGET sins_integration_tests)
+    add_dependencies(sins_integration_tests sins-studio sins-sim)
+    target_compile_definitions(sins_integration_tests PRIVATE
+      SINS_STUDIO_EXE="$<TARGET_FILE:sins-studio>"
+      SINS_SIM_EXE="$<TARGET_FILE:sins-sim>")
+  endif()
+
+  # Qt Test: one executable per test file, each run under a real X server (Xvfb).
+  file(GLOB _gui_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
+  foreach(_src IN LISTS _gui_tests)
+    get_filename_component(_name ${_src} NAME_WE)
+    add_executable(${_name} ${_src})
+    sins_target_options(${_name})
+    target_include_directories(${_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${_name} PRIVATE sins_ui sins_headless Qt6::Test)
+    target_compile_definitions(${_name} PRIVATE
+      SINS_SHARED_DATA_DIR="${SINS_SHARED_DATA_DIR}"
+      SINS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    add_test(NAME gui.${_name}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-gui-test.sh $<TARGET_FILE:${_name}>)
+    set_tests_properties(gui.${_name} PROPERTIES LABELS gui TIMEOUT 300)
+  endforeach()
+endif()
