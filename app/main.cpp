@@ -15,15 +15,18 @@ namespace {
 
 QStringList argumentsOf(int argc, char** argv) {
   QStringList args;
-  for (int i = 0; i < argc; ++i) args << QString::fromLocal8Bit(argv[i]);
+  for (int i = 0; i < argc; ++i)
+    args << QString::fromLocal8Bit(argv[i]);
   return args;
 }
 
 // Everything after --headless belongs to the headless command.
 int indexOfHeadless(const QStringList& args) {
   for (int i = 1; i < args.size(); ++i) {
-    if (args[i] == QStringLiteral("--headless")) return i;
-    if (args[i] == QStringLiteral("--")) break;
+    if (args[i] == QStringLiteral("--headless"))
+      return i;
+    if (args[i] == QStringLiteral("--"))
+      break;
   }
   return -1;
 }
@@ -49,12 +52,14 @@ int main(int argc, char** argv) {
   if (headless_at >= 0) {
     QCoreApplication app(argc, argv);
     QStringList rest = args.mid(headless_at + 1);
-    if (rest.isEmpty() || rest.front() == QStringLiteral("--help") || rest.front() == QStringLiteral("-h")) {
+    if (rest.isEmpty() || rest.front() == QStringLiteral("--help") ||
+        rest.front() == QStringLiteral("-h")) {
       QTextStream(stdout) << "usage: sins-studio --headless <command> [options]\n"
                           << sins::headless::commandsHelp();
       return rest.isEmpty() ? sins::headless::kExitError : sins::headless::kExitOk;
     }
-    if (rest.front() == QStringLiteral("--version")) rest.front() = QStringLiteral("version");
+    if (rest.front() == QStringLiteral("--version"))
+      rest.front() = QStringLiteral("version");
     return sins::headless::run(rest);
   }
 

@@ -14,7 +14,8 @@ QString commandsHelp() {
   for (const Command& c : commands()) {
     text += QStringLiteral("  %1  %2\n").arg(c.name.leftJustified(12), c.summary);
   }
-  text += QStringLiteral("Run 'sins-studio --headless <command> --help' for a command's options.\n");
+  text +=
+      QStringLiteral("Run 'sins-studio --headless <command> --help' for a command's options.\n");
   return text;
 }
 
@@ -26,7 +27,8 @@ int run(const QStringList& args) {
   }
   const QString& name = args.front();
   for (const Command& c : commands()) {
-    if (c.name == name) return c.run(args);
+    if (c.name == name)
+      return c.run(args);
   }
   err << "sins-studio: unknown headless command '" << name << "'\n" << commandsHelp();
   return kExitError;

@@ -5,9 +5,13 @@
 
 namespace sins {
 
-Eigen::Vector4d quatToWxyz(const Quat& q) { return {q.w(), q.x(), q.y(), q.z()}; }
+Eigen::Vector4d quatToWxyz(const Quat& q) {
+  return {q.w(), q.x(), q.y(), q.z()};
+}
 
-Quat quatFromWxyz(const Eigen::Vector4d& wxyz) { return Quat(wxyz[0], wxyz[1], wxyz[2], wxyz[3]); }
+Quat quatFromWxyz(const Eigen::Vector4d& wxyz) {
+  return Quat(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
+}
 
 Eigen::Matrix3d dcmFromQuat(const Quat& q_nav_body) {
   return q_nav_body.normalized().toRotationMatrix();
@@ -16,7 +20,8 @@ Eigen::Matrix3d dcmFromQuat(const Quat& q_nav_body) {
 Quat quatFromDcm(const Eigen::Matrix3d& C_nav_body) {
   Quat q(C_nav_body);  // Eigen uses Shepperd's method: stable for every rotation.
   q.normalize();
-  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  if (q.w() < 0.0)
+    q.coeffs() = -q.coeffs();
   return q;
 }
 
@@ -66,9 +71,11 @@ Quat quatFromRotationVector(const Eigen::Vector3d& rotvec) {
 
 Eigen::Vector3d rotationVectorFromQuat(const Quat& q_in) {
   Quat q = q_in.normalized();
-  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  if (q.w() < 0.0)
+    q.coeffs() = -q.coeffs();
   const double s = q.vec().norm();
-  if (s < 1e-12) return 2.0 * q.vec();
+  if (s < 1e-12)
+    return 2.0 * q.vec();
   const double angle = 2.0 * std::atan2(s, q.w());
   return q.vec() * (angle / s);
 }

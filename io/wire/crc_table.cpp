@@ -9,7 +9,8 @@ constexpr std::array<std::uint32_t, 256> makeTable() {
   std::array<std::uint32_t, 256> table{};
   for (std::uint32_t i = 0; i < 256; ++i) {
     std::uint32_t c = i;
-    for (int bit = 0; bit < 8; ++bit) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+    for (int bit = 0; bit < 8; ++bit)
+      c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
     table[i] = c;
   }
   return table;
@@ -19,7 +20,8 @@ constexpr auto kTable = makeTable();
 
 std::uint32_t crc32Update(std::uint32_t crc, const std::uint8_t* data, std::size_t len) {
   crc = ~crc;
-  for (std::size_t i = 0; i < len; ++i) crc = kTable[(crc ^ data[i]) & 0xFFu] ^ (crc >> 8);
+  for (std::size_t i = 0; i < len; ++i)
+    crc = kTable[(crc ^ data[i]) & 0xFFu] ^ (crc >> 8);
   return ~crc;
 }
 

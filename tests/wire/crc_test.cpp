@@ -9,7 +9,9 @@
 
 namespace {
 
-const std::uint8_t* bytes(const char* s) { return reinterpret_cast<const std::uint8_t*>(s); }
+const std::uint8_t* bytes(const char* s) {
+  return reinterpret_cast<const std::uint8_t*>(s);
+}
 
 TEST(Crc32, StandardCheckValue) {
   EXPECT_EQ(sins_crc32(bytes("123456789"), 9), 0xCBF43926u);
@@ -20,7 +22,8 @@ TEST(Crc32, StandardCheckValue) {
 TEST(Crc32, FirmwareAndHostImplementationsAgreeOnRandomChunks) {
   std::mt19937 rng(42);
   std::vector<std::uint8_t> data(4096);
-  for (auto& b : data) b = static_cast<std::uint8_t>(rng());
+  for (auto& b : data)
+    b = static_cast<std::uint8_t>(rng());
   const std::uint32_t whole = sins_crc32(data.data(), data.size());
   EXPECT_EQ(sins::wire::crc32(data.data(), data.size()), whole);
   // Chunked update gives the same CRC as one pass.
