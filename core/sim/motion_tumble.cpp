@@ -1,0 +1,7 @@
+#include "core/sim/motion.hpp"
+
+namespace sins::sim {
+std::unique_ptr<Motion> makeTumbleMotion(const ScenarioConfig&) {
+  return nullptr;  // next commit
+}
+}  // namespace sins::sim
