@@ -15,23 +15,27 @@ struct GyroModel {
                                ///< N = ARW/60 °/s/√Hz (0.00567), per-sample σ = N·√fs. The
                                ///< datasheet's 0.008 °/s/√Hz is its 10–40 Hz in-band figure.
   double bias_instability_deg_h = 8.0;  ///< in-run bias stability B, °/h (Allan minimum)
-  double bias_corr_time_s = 100.0;      ///< Gauss-Markov correlation time of the in-run bias, s;
-                                        ///< its σ is B/0.617 so the Allan curve peaks near B
-  double turn_on_bias_deg_s = 0.2;      ///< 1σ turn-on bias, °/s (datasheet initial bias error)
-  double scale_error_ppm = 1000.0;      ///< 1σ scale-factor error per axis, ppm (±0.3 % max)
-  double cross_axis_deg = 0.05;         ///< 1σ axis misalignment (cross-axis), degrees
-  double range_deg_s = 2000.0;          ///< saturation, ±°/s (ADIS16470-1/-2000)
+  double bias_corr_time_s = 40.0;   ///< Gauss-Markov correlation time of the in-run bias, s; its
+                                    ///< σ is B/0.617 (GM Allan peak 0.617σ at 1.9 T_c). With the
+                                    ///< white noise above, 40 s puts the Allan minimum at ≈ B
+                                    ///< (7.7–8.4 °/h over τ = 10–100 s)
+  double turn_on_bias_deg_s = 0.2;  ///< 1σ turn-on bias, °/s (datasheet initial bias error)
+  double scale_error_ppm = 1000.0;  ///< 1σ scale-factor error per axis, ppm (±0.3 % max)
+  double cross_axis_deg = 0.05;     ///< 1σ axis misalignment (cross-axis), degrees
+  double range_deg_s = 2000.0;      ///< saturation, ±°/s (ADIS16470-1/-2000)
 };
 
 /// ADIS16470 accelerometer.
 struct AccelModel {
   double noise_density_ug_rt_hz = 100.0;  ///< white noise density, µg/√Hz; σ = N·√fs
   double bias_instability_ug = 13.0;      ///< in-run bias stability, µg (Allan minimum)
-  double bias_corr_time_s = 100.0;        ///< Gauss-Markov correlation time, s
-  double turn_on_bias_mg = 3.0;           ///< 1σ turn-on bias, mg (assumption: "mg level")
-  double scale_error_ppm = 1000.0;        ///< 1σ scale-factor error per axis, ppm
-  double cross_axis_deg = 0.05;           ///< 1σ axis misalignment, degrees
-  double range_g = 40.0;                  ///< saturation, ±g
+  double bias_corr_time_s = 300.0;        ///< Gauss-Markov correlation time, s; σ = B/0.617;
+                                    ///< 300 s puts the Allan minimum at ≈ B (≈ 13 µg near
+                                    ///< τ = 150 s) given the white noise
+  double turn_on_bias_mg = 3.0;     ///< 1σ turn-on bias, mg (assumption: "mg level")
+  double scale_error_ppm = 1000.0;  ///< 1σ scale-factor error per axis, ppm
+  double cross_axis_deg = 0.05;     ///< 1σ axis misalignment, degrees
+  double range_g = 40.0;            ///< saturation, ±g
 };
 
 /// PNI RM3100 magnetometer, including the host's hard/soft iron seen through it.

@@ -218,6 +218,8 @@ std::string validate(const ScenarioConfig& c) {
       return "eight_size_m, eight_period_s and ramp_s must be positive";
     if (std::abs(c.eight_bank_deg) >= 80.0 || std::abs(c.eight_pitch_deg) >= 80.0)
       return "eight_bank_deg and eight_pitch_deg must be below 80";
+    if (c.duration_s < 2.0 * c.initial_rest_s + 2.0 * c.ramp_s)
+      return "figure-eight needs duration_s >= 2 initial_rest_s + 2 ramp_s (rest, ramps, rest)";
   }
   for (const auto& d : c.disturbances)
     if (!(d.duration_s > 0.0) || d.start_s < 0.0 || !d.field_uT.allFinite() || d.ramp_s < 0.0)

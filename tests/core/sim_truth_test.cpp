@@ -75,6 +75,42 @@ TEST(SimTruth, ChairCircleIntegratesToTruth) {
   EXPECT_LT(e.max_velocity_m_s, 1e-4);
 }
 
+TEST(SimTruth, TumbleIntegratesToTruthAndCoversTheSphere) {
+  const Recording rec = simulate(scenarioDefaults("calibration-tumble"), idealAt(1), 1);
+  ASSERT_TRUE(rec.ok) << rec.error;
+  const IntegrationErrors e = integrateAgainstTruth(rec);
+  std::printf("calibration-tumble 60 s @1 kHz: attitude %.3g rad, position %.3g m\n",
+              e.max_attitude_rad, e.max_position_m);
+  EXPECT_LT(e.max_attitude_rad, 1e-6);
+  EXPECT_LT(e.max_position_m, 1e-3);
+  // Gravity direction in the body during the stops covers every octant of the sphere.
+  int octants = 0;
+  for (const auto& t : rec.truth)
+    if (!t.moving) {
+      const Eigen::Vector3d up = t.q_world_body.conjugate() * Eigen::Vector3d::UnitZ();
+      octants |= 1 << ((up.x() > 0) + 2 * (up.y() > 0) + 4 * (up.z() > 0));
+    }
+  EXPECT_EQ(octants, 0xFF);
+}
+
+TEST(SimTruth, FigureEightIntegratesToTruth) {
+  const Recording rec = simulate(scenarioDefaults("figure-eight"), idealAt(0), 1);
+  ASSERT_TRUE(rec.ok) << rec.error;
+  const IntegrationErrors e = integrateAgainstTruth(rec);
+  std::printf("figure-eight 60 s @2 kHz: attitude %.3g rad, position %.3g m, velocity %.3g m/s\n",
+              e.max_attitude_rad, e.max_position_m, e.max_velocity_m_s);
+  EXPECT_LT(e.max_attitude_rad, 1e-6);
+  EXPECT_LT(e.max_position_m, 2e-3);
+  // It really rotates while translating, and comes to rest level at the end.
+  double max_rate_while_translating = 0.0;
+  for (const auto& t : rec.truth)
+    if (t.vel_world_m_s.norm() > 0.1)
+      max_rate_while_translating = std::max(max_rate_while_translating, t.omega_body_rad_s.norm());
+  EXPECT_GT(max_rate_while_translating, 0.5);
+  EXPECT_FALSE(rec.truth.back().moving);
+  EXPECT_NEAR(rec.imu.back().acc_body_m_s2.z(), kStandardGravity_m_s2, 1e-5);
+}
+
 TEST(SimTruth, ChairCircleFollowsSeedRules) {
   ScenarioConfig cfg = scenarioDefaults("chair-circle");
   const Recording rec = simulate(cfg, idealAt(9), 1);
