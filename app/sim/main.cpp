@@ -1,19 +1,144 @@
-// sins-sim: simulated ADIS16470 + RM3100 device. The scenarios arrive with the simulator issue;
-// until then this prints its usage.
+// sins-sim: simulated ADIS16470 + RM3100 device. Runs a scenario from core/sim and writes the
+// sensor stream (file, stdout or a pseudo-terminal, in a pluggable format) and the ground truth.
+#include <chrono>
+#include <csignal>
 #include <cstdio>
-#include <cstring>
+#include <memory>
+#include <thread>
+#include <vector>
 
+#include "app/sim/byte_sink.hpp"
+#include "app/sim/options.hpp"
+#include "app/sim/output_writer.hpp"
+#include "core/sim/simulator.hpp"
 #include "sins/version.hpp"
 
+namespace {
+
+// Set by SIGINT/SIGTERM so the run ends cleanly with its files flushed.
+volatile std::sig_atomic_t g_stop = 0;
+void onSignal(int) {
+  g_stop = 1;
+}
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "sins-sim: %s\n", message.c_str());
+  return 2;
+}
+
+double eventTime(const sins::sim::Event& ev) {
+  return ev.kind == sins::sim::Event::Kind::Imu ? ev.imu.si.t_s : ev.mag.si.t_s;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--version") == 0) {
-      std::printf("sins-sim %s\n", sins::kVersion);
-      return 0;
-    }
+  using namespace sins;
+  const simapp::ParseResult parsed = simapp::parseOptions(argc, argv);
+  if (!parsed.ok)
+    return fail(parsed.error);
+  const simapp::Options& opt = parsed.options;
+  if (opt.help) {
+    std::fputs(simapp::usageText().c_str(), stdout);
+    return 0;
   }
-  std::printf(
-      "usage: sins-sim [--list] [--scenario NAME] [--seed N] [--out FILE] [--pty] [--realtime X]\n"
-      "Simulated ADIS16470 IMU + RM3100 magnetometer with ground truth.\n");
-  return argc > 1 ? 1 : 0;
+  if (opt.version) {
+    std::printf("sins-sim %s\n", kVersion);
+    return 0;
+  }
+  if (opt.list) {
+    std::fputs(simapp::scenarioListText().c_str(), stdout);
+    return 0;
+  }
+  if (opt.pty && opt.out_path == "-")
+    return fail("--pty prints its device path on stdout; write --out to a file, not '-'");
+  for (const auto& note : opt.notes)
+    std::fprintf(stderr, "sins-sim: note: %s\n", note.c_str());
+
+  sim::Simulator simulator(opt.scenario, opt.device, opt.seed);
+  if (!simulator.ok())
+    return fail(simulator.error());
+
+  // Sinks and their writers.
+  std::vector<std::unique_ptr<simapp::ByteSink>> sinks;
+  std::vector<std::unique_ptr<simapp::OutputWriter>> writers;
+  simapp::PtySink* pty = nullptr;
+  std::string error;
+  if (!opt.out_path.empty()) {
+    sinks.push_back(simapp::openFileSink(opt.out_path, error));
+    if (!sinks.back())
+      return fail(error);
+    writers.push_back(simapp::makeStreamWriter(opt.format, *sinks.back(), error));
+    if (!writers.back())
+      return fail(error);
+  }
+  if (opt.pty) {
+    std::unique_ptr<simapp::PtySink> p = simapp::openPtySink(error);
+    if (!p)
+      return fail(error);
+    pty = p.get();
+    sinks.push_back(std::move(p));
+    writers.push_back(simapp::makeStreamWriter(opt.format, *sinks.back(), error));
+    if (!writers.back())
+      return fail(error);
+  }
+  if (!opt.truth_path.empty()) {
+    sinks.push_back(simapp::openFileSink(opt.truth_path, error));
+    if (!sinks.back())
+      return fail(error);
+    writers.push_back(simapp::makeTruthCsvWriter(*sinks.back()));
+  }
+
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  std::signal(SIGPIPE, SIG_IGN);
+  if (pty) {
+    std::printf("PTY %s\n", pty->slavePath().c_str());
+    std::fflush(stdout);
+  }
+
+  for (auto& w : writers)
+    if (!w->begin(simulator))
+      return fail(w->error());
+
+  auto flushAll = [&]() {
+    for (auto& w : writers)
+      if (!w->flush()) {
+        error = w->error();
+        return false;
+      }
+    return true;
+  };
+
+  // Real-time pacing: every 5 ms of simulated time, push what is buffered and wait for the wall
+  // clock to catch up.
+  const auto wall_start = std::chrono::steady_clock::now();
+  double last_pace_t = 0.0;
+  std::uint64_t n_imu = 0, n_mag = 0;
+  sim::Event ev;
+  while (!g_stop && simulator.next(ev)) {
+    const double t = eventTime(ev);
+    if (opt.realtime > 0.0 && t - last_pace_t >= 0.005) {
+      if (!flushAll())
+        return fail(error);
+      std::this_thread::sleep_until(wall_start +
+                                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>(t / opt.realtime)));
+      last_pace_t = t;
+    }
+    for (auto& w : writers)
+      if (!w->write(ev))
+        return fail(w->error());
+    (ev.kind == sim::Event::Kind::Imu ? n_imu : n_mag)++;
+  }
+  if (!flushAll())
+    return fail(error);
+  std::fprintf(stderr, "sins-sim: %s, %llu IMU samples at %g Hz, %llu magnetometer samples%s\n",
+               opt.scenario.name.c_str(), static_cast<unsigned long long>(n_imu),
+               opt.device.imuRateHz(), static_cast<unsigned long long>(n_mag),
+               g_stop ? " (stopped)" : "");
+  if (pty && pty->droppedBytes() > 0)
+    std::fprintf(stderr, "sins-sim: %llu bytes dropped while no client read the pty\n",
+                 static_cast<unsigned long long>(pty->droppedBytes()));
+  return 0;
 }

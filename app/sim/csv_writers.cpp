@@ -1,0 +1,104 @@
+#include <algorithm>
+#include <cstdio>
+
+#include "app/sim/output_writer.hpp"
+
+namespace sins::simapp {
+namespace {
+
+// Buffers text and hands it to the sink in blocks.
+class BufferedCsvWriter : public OutputWriter {
+ public:
+  explicit BufferedCsvWriter(ByteSink& sink) : sink_(sink) {}
+  bool flush() override {
+    if (!buf_.empty() && !sink_.write(buf_.data(), buf_.size())) {
+      error_ = sink_.error();
+      return false;
+    }
+    buf_.clear();
+    return sink_.flush();
+  }
+  std::string error() const override { return error_; }
+
+ protected:
+  template <typename... Args>
+  void append(const char* fmt, Args... args) {
+    char line[512];
+    const int n = std::snprintf(line, sizeof line, fmt, args...);
+    if (n > 0)
+      buf_.append(line, static_cast<std::size_t>(std::min<int>(n, sizeof line - 1)));
+  }
+  bool maybeFlush() { return buf_.size() < 64 * 1024 || flush(); }
+
+ private:
+  ByteSink& sink_;
+  std::string buf_;
+  std::string error_;
+};
+
+class CsvLogWriter final : public BufferedCsvWriter {
+ public:
+  using BufferedCsvWriter::BufferedCsvWriter;
+  bool begin(const sim::Simulator&) override {
+    append("t,gx,gy,gz,ax,ay,az,mx,my,mz\n");
+    return true;
+  }
+  bool write(const sim::Event& ev) override {
+    if (ev.kind == sim::Event::Kind::Imu) {
+      const ImuSample& s = ev.imu.si;
+      append("%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,,,\n", s.t_s, s.gyro_body_rad_s.x(),
+             s.gyro_body_rad_s.y(), s.gyro_body_rad_s.z(), s.acc_body_m_s2.x(), s.acc_body_m_s2.y(),
+             s.acc_body_m_s2.z());
+    } else {
+      const MagSample& m = ev.mag.si;
+      append("%.6f,,,,,,,%.9g,%.9g,%.9g\n", m.t_s, m.mag_sensor_uT.x(), m.mag_sensor_uT.y(),
+             m.mag_sensor_uT.z());
+    }
+    return maybeFlush();
+  }
+};
+
+class TruthCsvWriter final : public BufferedCsvWriter {
+ public:
+  using BufferedCsvWriter::BufferedCsvWriter;
+  bool begin(const sim::Simulator&) override {
+    append("t,qw,qx,qy,qz,px,py,pz,vx,vy,vz,ax_w,ay_w,az_w,wx,wy,wz,moving\n");
+    return true;
+  }
+  bool write(const sim::Event& ev) override {
+    if (ev.kind != sim::Event::Kind::Imu)
+      return true;
+    const sim::TruthSample& t = ev.imu.truth;
+    const Quat& q = t.q_world_body;
+    const Eigen::Vector3d& p = t.pos_world_m;
+    const Eigen::Vector3d& v = t.vel_world_m_s;
+    const Eigen::Vector3d& a = t.acc_world_m_s2;
+    const Eigen::Vector3d& w = t.omega_body_rad_s;
+    append(
+        "%.6f,%.12g,%.12g,%.12g,%.12g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
+        "%.9g,%d\n",
+        t.t_s, q.w(), q.x(), q.y(), q.z(), p.x(), p.y(), p.z(), v.x(), v.y(), v.z(), a.x(), a.y(),
+        a.z(), w.x(), w.y(), w.z(), t.moving ? 1 : 0);
+    return maybeFlush();
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<OutputWriter> makeCsvLogWriter(ByteSink& sink) {
+  return std::make_unique<CsvLogWriter>(sink);
+}
+
+std::unique_ptr<OutputWriter> makeTruthCsvWriter(ByteSink& sink) {
+  return std::make_unique<TruthCsvWriter>(sink);
+}
+
+std::unique_ptr<OutputWriter> makeStreamWriter(const std::string& format, ByteSink& sink,
+                                               std::string& error) {
+  if (format == "csv")
+    return makeCsvLogWriter(sink);
+  error = "unknown output format '" + format + "' (available: csv)";
+  return nullptr;
+}
+
+}  // namespace sins::simapp
