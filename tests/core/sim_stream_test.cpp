@@ -127,8 +127,9 @@ TEST(SimStream, DisturbanceEpisodeAddsItsFieldForItsDuration) {
       expected += Eigen::Vector3d(0, 0, 100);
     const bool edge = (t > 3.99 && t < 4.2) || (t > 5.8 && t < 6.01) || (t > 6.99 && t < 7.2) ||
                       (t > 7.75 && t < 8.01);
-    if (!edge)
+    if (!edge) {
       EXPECT_LT((rec.mag[i].mag_sensor_uT - expected).norm(), 0.01) << "t = " << t;
+    }
   }
 }
 
