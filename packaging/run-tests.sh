@@ -16,3 +16,6 @@ cmake --preset ci >/dev/null
 cmake --build --preset ci
 echo "== test suite (unit, integration, gui under Xvfb)"
 ctest --preset ci
+
+echo "== Debian package: build, lintian, install, run the installed binaries"
+bash packaging/build-deb.sh build/ci
