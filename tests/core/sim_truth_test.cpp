@@ -125,6 +125,29 @@ TEST(SimTruth, ChairCircleFollowsSeedRules) {
   EXPECT_LE(max_acc, 1.0);
   EXPECT_GT(max_acc, 0.5);
   EXPECT_EQ(max_rate_while_translating, 0.0) << "turns only while stopped";
+  // While translating, acceleration never stays within 0.05 m/s^2 for 0.5 s and velocity never
+  // within 0.05 m/s for 2 s (200 Hz: 100 and 400 samples).
+  auto longestRun = [&](auto value, double tol) {
+    std::size_t longest = 0;
+    for (std::size_t i = 0; i < rec.truth.size(); ++i) {
+      if (rec.truth[i].vel_world_m_s.norm() < 1e-6)
+        continue;
+      std::size_t j = i;
+      while (j + 1 < rec.truth.size() && rec.truth[j + 1].vel_world_m_s.norm() >= 1e-6 &&
+             (value(rec.truth[j + 1]) - value(rec.truth[i])).norm() < tol)
+        ++j;
+      longest = std::max(longest, j - i);
+    }
+    return longest;
+  };
+  const std::size_t acc_run =
+      longestRun([](const TruthSample& t) { return t.acc_world_m_s2; }, 0.05);
+  const std::size_t vel_run =
+      longestRun([](const TruthSample& t) { return t.vel_world_m_s; }, 0.05);
+  std::printf("chair-circle: longest near-constant acceleration %.2f s, velocity %.2f s\n",
+              acc_run / 200.0, vel_run / 200.0);
+  EXPECT_LT(acc_run, 100u);
+  EXPECT_LT(vel_run, 400u);
   // Starts at rest, ends a lap back at the start point.
   for (std::size_t i = 0; i < 2u * 200u; ++i)
     EXPECT_FALSE(rec.truth[i].moving);
