@@ -30,7 +30,12 @@ class FileSink final : public ByteSink {
     }
     return true;
   }
-  bool flush() override { return std::fflush(f_) == 0; }
+  bool flush() override {
+    if (std::fflush(f_) == 0)
+      return true;
+    error_ = std::string("write failed: ") + std::strerror(errno);
+    return false;
+  }
   std::string error() const override { return error_; }
 
  private:

@@ -16,7 +16,11 @@ class BufferedCsvWriter : public OutputWriter {
       return false;
     }
     buf_.clear();
-    return sink_.flush();
+    if (!sink_.flush()) {
+      error_ = sink_.error();
+      return false;
+    }
+    return true;
   }
   std::string error() const override { return error_; }
 
