@@ -1,6 +1,7 @@
 #include "core/analysis/allan_readoff.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 namespace sins::analysis {
@@ -71,24 +72,48 @@ NoiseReadOff readOffNoise(const AllanCurve& curve, const ReadOffOptions& options
     }
   }
   const std::vector<double> slopes = localSlopes(p);
-  std::size_t i_min = 0;
-  for (std::size_t i = 1; i < p.size(); ++i) {
-    if (p[i].adev < p[i_min].adev)
-      i_min = i;
-  }
+  const double min_clusters = options.min_clusters_for_fit;
+  auto eligible = [&](std::size_t i) {
+    return static_cast<double>(curve.sample_count) / static_cast<double>(p[i].m) >= min_clusters;
+  };
 
-  // Bias instability: the minimum, if the curve turns up again inside the record.
+  // Bias instability: where the curve stops falling (first local slope >= 0, taking the lower
+  // neighbour), else the flattest point. Only points with enough clusters count.
   NoiseCoefficient& b = r.bias_instability;
+  std::size_t i_flat = p.size();
+  for (std::size_t i = 0; i < p.size() && eligible(i); ++i) {
+    if (slopes[i] >= 0.0) {
+      i_flat = i;
+      break;
+    }
+  }
+  std::size_t i_min = 0;
+  if (i_flat < p.size()) {
+    i_min = i_flat;
+    for (std::size_t i = i_flat == 0 ? 0 : i_flat - 1; i <= i_flat + 1 && i < p.size(); ++i) {
+      if (eligible(i) && p[i].adev < p[i_min].adev)
+        i_min = i;
+    }
+    b.valid = true;
+    b.note = "flat minimum / 0.664";
+  } else {
+    for (std::size_t i = 1; i < p.size() && eligible(i); ++i) {
+      if (slopes[i] > slopes[i_min])
+        i_min = i;
+    }
+    b.valid = slopes[i_min] >= -options.flat_slope_tolerance;
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  b.valid
+                      ? "flattest point (slope %.2f) / 0.664"
+                      : "curve still falls (flattest slope %.2f): record too short, upper bound",
+                  slopes[i_min]);
+    b.note = text;
+  }
   b.value = p[i_min].adev / kBiasInstabilityFactor;
   b.tau_s = p[i_min].tau_s;
   b.tau_from_s = b.tau_to_s = b.tau_s;
   b.points_used = 1;
-  if (i_min + 1 < p.size()) {
-    b.valid = true;
-    b.note = "flat minimum / 0.664";
-  } else {
-    b.note = "no minimum inside the record (curve still falling at the longest tau): upper bound";
-  }
 
   // White noise: slope -1/2 before the minimum, read at tau = 1 s.
   r.white = fitFixedSlope(curve, slopes, 0, i_min, -0.5, 1.0, options);

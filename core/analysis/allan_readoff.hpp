@@ -3,7 +3,8 @@
 //   white noise (angle / velocity random walk) N: slope -1/2, sigma(tau) = N / sqrt(tau), read at
 //     tau = 1 s;
 //   bias instability B: the flat minimum, sigma_min = B * sqrt(2 ln 2 / pi) = 0.664 B, with the
-//     tau where it occurs;
+//     tau where it occurs. "Minimum" is where the curve first stops falling (local slope >= 0),
+//     not the global minimum: a Gauss-Markov bias falls again after its bump;
 //   rate random walk K: slope +1/2, sigma(tau) = K sqrt(tau / 3), read at tau = 3 s.
 // Units follow the input: for a gyro in rad/s, N is in rad/sqrt(s), B in rad/s, K in rad/s/sqrt(s).
 #include <cstddef>
@@ -38,6 +39,9 @@ struct ReadOffOptions {
   double slope_tolerance = 0.1;
   /// Points with fewer independent clusters N/m than this are ignored by the slope fits.
   double min_clusters_for_fit = 8.0;
+  /// When the slope never reaches 0 (no turning point inside the record), the flattest point
+  /// still counts as the flat region if its slope is above -this.
+  double flat_slope_tolerance = 0.2;
 };
 
 /// Reads N, B and K off `curve` (which must be ok). The slope fits average
