@@ -67,8 +67,12 @@ std::string withLine(const std::string& key, const std::string& replacement) {
   return text.substr(0, at + 1) + replacement + text.substr(end);
 }
 
-int lineOf(const std::string& text, const std::string& key) {
-  const auto at = text.find("\n" + key + " =");
+// 1-based number of the line that is exactly `line_text`.
+int lineOf(const std::string& text, const std::string& line_text) {
+  const auto at = text.find("\n" + line_text + "\n");
+  EXPECT_NE(at, std::string::npos) << line_text;
+  if (at == std::string::npos)
+    return -1;
   int line = 1;
   for (std::size_t i = 0; i <= at; ++i)
     line += text[i] == '\n';
@@ -121,7 +125,7 @@ TEST(AnalysisTuning, BadLinesAreRejectedWithTheirLineNumber) {
     const std::string text = withLine(c.key, c.line);
     const NoiseTuningParse p = parseNoiseTuning(text);
     EXPECT_FALSE(p.ok) << c.line;
-    EXPECT_EQ(p.error_line, lineOf(text, c.key)) << c.line << ": " << p.error;
+    EXPECT_EQ(p.error_line, lineOf(text, c.line)) << c.line << ": " << p.error;
     EXPECT_NE(p.error.find(c.expected_words), std::string::npos) << c.line << ": " << p.error;
     EXPECT_EQ(p.error.rfind("line " + std::to_string(p.error_line) + ": ", 0), 0u) << p.error;
   }
