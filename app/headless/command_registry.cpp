@@ -2,6 +2,7 @@
 
 #include <QTextStream>
 
+#include "app/headless/characterize_command.hpp"
 #include "app/headless/headless.hpp"
 #include "sins/version.hpp"
 
@@ -18,6 +19,9 @@ int runVersion(const QStringList&) {
 const std::vector<Command>& commands() {
   static const std::vector<Command> kCommands = {
       {QStringLiteral("version"), QStringLiteral("print the version"), runVersion},
+      {QStringLiteral("characterize"),
+       QStringLiteral("IMU noise, Allan deviation and tuning from a static capture"),
+       runCharacterize},
   };
   return kCommands;
 }
