@@ -156,6 +156,16 @@ QJsonObject coefficient(const analysis::NoiseCoefficient& k, double display_scal
   };
 }
 
+// B = floor / 0.664 (IEEE), plus the floor itself (what datasheets call in-run bias stability).
+QJsonObject biasCoefficient(const analysis::NoiseCoefficient& k, double display_scale,
+                            const QString& si_unit, const QString& display_unit) {
+  QJsonObject o = coefficient(k, display_scale, si_unit, display_unit);
+  o[QStringLiteral("allan_floor")] =
+      number(k.value * analysis::kBiasInstabilityFactor * display_scale);
+  o[QStringLiteral("definition")] = QStringLiteral("value = allan_floor / 0.664 (IEEE Std 952)");
+  return o;
+}
+
 QJsonObject axisJson(const analysis::AxisCharacterization& a) {
   QJsonArray tau, adev, low, high;
   for (const analysis::AllanPoint& p : a.allan.points) {
@@ -178,14 +188,14 @@ QJsonObject axisJson(const analysis::AxisCharacterization& a) {
     o[QStringLiteral("angle_random_walk")] =
         coefficient(a.noise.white, kRadToDeg * 60.0, "rad/sqrt(s)", "deg/sqrt(h)");
     o[QStringLiteral("bias_instability")] =
-        coefficient(a.noise.bias_instability, deg_h, "rad/s", "deg/h");
+        biasCoefficient(a.noise.bias_instability, deg_h, "rad/s", "deg/h");
     o[QStringLiteral("rate_random_walk")] =
         coefficient(a.noise.rate_random_walk, deg_h * 60.0, "rad/s/sqrt(s)", "deg/h/sqrt(h)");
   } else {
     o[QStringLiteral("velocity_random_walk")] =
         coefficient(a.noise.white, 60.0, "m/s/sqrt(s)", "m/s/sqrt(h)");
     o[QStringLiteral("bias_instability")] =
-        coefficient(a.noise.bias_instability, ug, "m/s^2", "ug");
+        biasCoefficient(a.noise.bias_instability, ug, "m/s^2", "ug");
     o[QStringLiteral("acceleration_random_walk")] =
         coefficient(a.noise.rate_random_walk, ug * 60.0, "m/s^2/sqrt(s)", "ug/sqrt(h)");
   }

@@ -135,12 +135,15 @@ std::vector<DatasheetRow> datasheetTable(const Characterization& c) {
   rows.push_back(makeRow(c, 0, "gyro rate noise density", "deg/s/sqrt(Hz)",
                          D::kGyroNoiseDensity_deg_s_sqrt_hz, whiteOf,
                          [](double n) { return n * std::sqrt(2.0) * kRadToDeg; }));
-  rows.push_back(makeRow(c, 0, "gyro in-run bias stability", "deg/h", D::kGyroBiasStability_deg_h,
-                         biasOf, toDegPerHour));
+  // Datasheets quote in-run bias stability as the Allan floor itself (no 1/0.664).
+  rows.push_back(makeRow(c, 0, "gyro in-run bias stability (Allan floor)", "deg/h",
+                         D::kGyroBiasStability_deg_h, biasOf,
+                         [](double b) { return toDegPerHour(b * kBiasInstabilityFactor); }));
   rows.push_back(makeRow(c, 3, "accel velocity random walk", "m/s/sqrt(h)", D::kAccVrw_m_s_sqrt_h,
                          whiteOf, toMetresPerSecondPerSqrtHour));
-  rows.push_back(makeRow(c, 3, "accel in-run bias stability", "ug", D::kAccBiasStability_ug, biasOf,
-                         toMicroG));
+  rows.push_back(makeRow(c, 3, "accel in-run bias stability (Allan floor)", "ug",
+                         D::kAccBiasStability_ug, biasOf,
+                         [](double b) { return toMicroG(b * kBiasInstabilityFactor); }));
   return rows;
 }
 

@@ -15,7 +15,8 @@
 
 namespace sins::analysis {
 
-/// ADIS16470 datasheet (typical values, Rev. C specifications table).
+/// ADIS16470 datasheet (typical values, specifications table). Its in-run bias stability is the
+/// Allan floor (minimum) itself; the IEEE bias instability B of the read-off is floor / 0.664.
 struct Adis16470Datasheet {
   static constexpr double kGyroArw_deg_sqrt_h = 0.34;               ///< angle random walk
   static constexpr double kGyroBiasStability_deg_h = 8.0;           ///< in-run bias stability
