@@ -298,7 +298,7 @@ bool saveAtomically(const QString& path, const QByteArray& bytes, QString& error
 void printTable(const Characterization& c) {
   QTextStream out(stdout);
   out << QStringLiteral("%1 %2 %3 %4\n")
-             .arg(QStringLiteral("this unit vs ADIS16470 datasheet"), -44)
+             .arg(QStringLiteral("this unit vs ADIS16470 datasheet"), -52)
              .arg(QStringLiteral("measured"), 11)
              .arg(QStringLiteral("datasheet"), 10)
              .arg(QStringLiteral("ratio"), 7);
@@ -306,7 +306,7 @@ void printTable(const Characterization& c) {
     const QString name =
         QString::fromStdString(r.quantity) + " (" + QString::fromStdString(r.unit) + ")";
     out << QStringLiteral("%1 %2 %3 %4  %5\n")
-               .arg(name, -44)
+               .arg(name, -52)
                .arg(std::isfinite(r.measured) ? QString::number(r.measured, 'g', 4)
                                               : QStringLiteral("n/a"),
                     11)

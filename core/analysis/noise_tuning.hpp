@@ -18,6 +18,9 @@
 //  * random walk coefficient (ARW, VRW): the Allan deviation at tau = 1 s, N = D / sqrt(2)
 //    (ADIS16470: 0.34 deg/sqrt(h)). Per-sample std at fs: N * sqrt(fs). Continuous-time
 //    process noise spectral density: N^2.
+//  * bias instability: the IEEE B = Allan floor / 0.664. Datasheets (ADIS16470: 8 deg/h, 13 ug)
+//    and the simulator's DeviceConfig quote the floor itself as "in-run bias stability", i.e.
+//    0.664 * B here.
 #include <Eigen/Core>
 #include <string>
 #include <string_view>
