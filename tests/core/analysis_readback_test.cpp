@@ -115,6 +115,25 @@ TEST(AnalysisReadback, RateRandomWalkIsReadAtThreeSeconds) {
               r.white.value / model.white_per_sqrt_s);
 }
 
+TEST(AnalysisReadback, ProgressCoversAllAxesAndCanStop) {
+  const std::vector<ImuSample> samples = staticCapture(50.0, 120.0);
+  CharacterizationOptions options;
+  double last = 0.0;
+  options.allan.progress = [&last](double f) {
+    EXPECT_GE(f, last);
+    last = f;
+    return true;
+  };
+  ASSERT_TRUE(characterize(samples, options).ok);
+  EXPECT_DOUBLE_EQ(last, 1.0);
+
+  options.allan.progress = [](double f) { return f < 0.5; };
+  const Characterization stopped = characterize(samples, options);
+  EXPECT_FALSE(stopped.ok);
+  EXPECT_TRUE(stopped.cancelled);
+  EXPECT_NE(stopped.error.find("stopped"), std::string::npos) << stopped.error;
+}
+
 TEST(AnalysisReadback, RejectsTooFewSamples) {
   std::vector<ImuSample> few(5);
   const Characterization c = characterize(few);
