@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "io/wire/binary_decoder.hpp"
+#include "io/wire/csv_text_decoder.hpp"
+#include "io/wire/raw_text_decoder.hpp"
 
 namespace {
 
@@ -66,5 +68,59 @@ void BM_WireDecodeBinary32(benchmark::State& state) {
 }
 BENCHMARK(BM_WireDecodeBinary16)->Arg(4096)->Arg(65536)->Arg(7);
 BENCHMARK(BM_WireDecodeBinary32)->Arg(4096);
+
+// 1 MiB of MotionCal-style lines with realistic magnitudes.
+std::string rawTextStream() {
+  std::mt19937 rng(6);
+  std::uniform_int_distribution<int> small(-200, 200);
+  std::string out;
+  char line[128];
+  while (out.size() < (1u << 20)) {
+    std::snprintf(line, sizeof line, "Raw:%d,%d,%d,%d,%d,%d,%d,%d,%d\r\n", small(rng), small(rng),
+                  8192 + small(rng), small(rng), small(rng), small(rng), 150 + small(rng),
+                  -80 + small(rng), -400 + small(rng));
+    out += line;
+  }
+  return out;
+}
+
+std::string csvTextStream() {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::string out = "t,gx,gy,gz,ax,ay,az,mx,my,mz\n";
+  char line[256];
+  for (int k = 0; out.size() < (1u << 20); ++k) {
+    std::snprintf(line, sizeof line, "%.4f,%.6f,%.6f,%.6f,%.5f,%.5f,%.5f,%.3f,%.3f,%.3f\n",
+                  k * 0.005, u(rng), u(rng), u(rng), u(rng), u(rng), 9.8 + u(rng), 20 + u(rng),
+                  u(rng), -40 + u(rng));
+    out += line;
+  }
+  return out;
+}
+
+template <class Decoder>
+void decodeText(benchmark::State& state, const std::string& text) {
+  const auto* bytes = reinterpret_cast<const std::uint8_t*>(text.data());
+  std::vector<Event> events;
+  events.reserve(1u << 16);
+  Decoder decoder;
+  for (auto _ : state) {
+    for (std::size_t pos = 0; pos < text.size(); pos += 4096) {
+      decoder.feed(bytes + pos, std::min<std::size_t>(4096, text.size() - pos), events);
+      benchmark::DoNotOptimize(events.data());
+      events.clear();
+    }
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+}
+
+void BM_WireDecodeRawText(benchmark::State& state) {
+  decodeText<sins::wire::RawTextDecoder>(state, rawTextStream());
+}
+void BM_WireDecodeCsvText(benchmark::State& state) {
+  decodeText<sins::wire::CsvTextDecoder>(state, csvTextStream());
+}
+BENCHMARK(BM_WireDecodeRawText);
+BENCHMARK(BM_WireDecodeCsvText);
 
 }  // namespace
