@@ -6,6 +6,7 @@
 #include "core/sim/simulator.hpp"
 #include "io/wire/binary_decoder.hpp"
 #include "io/wire/frame_writer.hpp"
+#include "io/wire/sim_device_info.hpp"
 
 namespace sins::wire {
 namespace {
@@ -92,6 +93,40 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, SimRoundTrip,
                                ch = '_';
                            return name;
                          });
+
+}  // namespace
+}  // namespace sins::wire
+
+namespace sins::wire {
+namespace {
+
+TEST(SimDeviceInfo, DescribesTheSimulatedDeviceAndRoundTrips) {
+  sim::DeviceConfig device;
+  device.dec_rate = 9;
+  device.burst32 = true;
+  device.mag.cycle_count = 400;
+  device.mag.rate_hz = 50;
+  const sins_wire_device_info_t info = simDeviceInfo(device, 0, 1, 2);
+  std::vector<std::uint8_t> bytes;
+  appendFrame(bytes, [&](std::uint8_t* b, std::size_t cap) {
+    return sins_wire_encode_device_info(b, cap, &info);
+  });
+  BinaryDecoder decoder;
+  std::vector<Event> events;
+  decoder.feed(bytes.data(), bytes.size(), events);
+  ASSERT_EQ(events.size(), 1u);
+  const auto& got = std::get<DeviceInfoEvent>(events[0]).info;
+  EXPECT_EQ(got.imu_rate_hz, 200.0f);
+  EXPECT_EQ(got.mag_rate_hz, 50.0f);
+  EXPECT_EQ(got.flags & SINS_WIRE_INFO_FLAG_IMU32, SINS_WIRE_INFO_FLAG_IMU32);
+  EXPECT_EQ(got.gyro_lsb_per_deg_s, 655360.0f);
+  EXPECT_EQ(got.accel_lsb_per_g, 52428800.0f);
+  EXPECT_EQ(got.mag_lsb_per_uT, 150.0f);
+  EXPECT_EQ(got.mag_cycle_count, 400);
+  EXPECT_EQ(got.imu_dec_rate, 9);
+  EXPECT_EQ(got.imu_prod_id, 0x4056);
+  EXPECT_EQ(got.fw_patch, 2);
+}
 
 }  // namespace
 }  // namespace sins::wire
