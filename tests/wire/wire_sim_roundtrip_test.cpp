@@ -17,6 +17,10 @@ struct Case {
   std::uint32_t clock_start_us;
 };
 
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.scenario << (c.burst32 ? " 32-bit" : " 16-bit") << " clock start " << c.clock_start_us;
+}
+
 class SimRoundTrip : public ::testing::TestWithParam<Case> {};
 
 TEST_P(SimRoundTrip, DecoderGivesTheSimulatorsSamples) {
