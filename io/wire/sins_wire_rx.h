@@ -21,14 +21,16 @@ extern "C" {
 
 typedef struct {
   uint8_t buf[SINS_WIRE_MAX_FRAME];
-  size_t used;           /* bytes held */
-  size_t frame_size;     /* > 0 while a complete, valid frame sits at buf[0] */
-  uint32_t crc_errors;   /* candidates with a bad CRC */
-  uint32_t bad_headers;  /* false syncs: bad version or length */
-  uint32_t dropped;      /* bytes discarded while searching */
+  size_t used;          /* bytes held */
+  size_t frame_size;    /* > 0 while a complete, valid frame sits at buf[0] */
+  uint32_t crc_errors;  /* candidates with a bad CRC */
+  uint32_t bad_headers; /* false syncs: bad version or length */
+  uint32_t dropped;     /* bytes discarded while searching */
 } sins_wire_rx_t;
 
-static inline void sins_wire_rx_init(sins_wire_rx_t* rx) { memset(rx, 0, sizeof *rx); }
+static inline void sins_wire_rx_init(sins_wire_rx_t* rx) {
+  memset(rx, 0, sizeof *rx);
+}
 
 static inline void sins_wire_rx_drop_(sins_wire_rx_t* rx, size_t n) {
   memmove(rx->buf, rx->buf + n, rx->used - n);
@@ -45,7 +47,8 @@ static inline int sins_wire_rx_scan_(sins_wire_rx_t* rx) {
       sins_wire_rx_drop_(rx, 1);
       continue;
     }
-    if (rx->used < SINS_WIRE_HEADER_SIZE) return 0;
+    if (rx->used < SINS_WIRE_HEADER_SIZE)
+      return 0;
     len = sins_get_u16le(rx->buf + 4);
     expected = sins_wire_payload_length(rx->buf[3]);
     if (rx->buf[2] != SINS_WIRE_VERSION || len > SINS_WIRE_MAX_PAYLOAD ||
@@ -55,7 +58,8 @@ static inline int sins_wire_rx_scan_(sins_wire_rx_t* rx) {
       continue;
     }
     size = SINS_WIRE_OVERHEAD + len;
-    if (rx->used < size) return 0;
+    if (rx->used < size)
+      return 0;
     if (sins_crc32(rx->buf, SINS_WIRE_HEADER_SIZE + len) !=
         sins_get_u32le(rx->buf + SINS_WIRE_HEADER_SIZE + len)) {
       ++rx->crc_errors;
@@ -71,12 +75,15 @@ static inline int sins_wire_rx_scan_(sins_wire_rx_t* rx) {
 /* Adds one byte; returns 1 when a complete valid frame is ready (call consume after handling
  * it, before the next push). */
 static inline int sins_wire_rx_push(sins_wire_rx_t* rx, uint8_t byte) {
-  if (rx->frame_size > 0) return 1; /* previous frame not consumed yet */
+  if (rx->frame_size > 0)
+    return 1; /* previous frame not consumed yet */
   rx->buf[rx->used++] = byte;
   return sins_wire_rx_scan_(rx);
 }
 
-static inline uint8_t sins_wire_rx_type(const sins_wire_rx_t* rx) { return rx->buf[3]; }
+static inline uint8_t sins_wire_rx_type(const sins_wire_rx_t* rx) {
+  return rx->buf[3];
+}
 static inline uint16_t sins_wire_rx_length(const sins_wire_rx_t* rx) {
   return sins_get_u16le(rx->buf + 4);
 }
@@ -87,7 +94,8 @@ static inline const uint8_t* sins_wire_rx_payload(const sins_wire_rx_t* rx) {
 /* Releases the current frame; returns 1 if the bytes after it already form another frame. */
 static inline int sins_wire_rx_consume(sins_wire_rx_t* rx) {
   size_t n = rx->frame_size;
-  if (n == 0) return 0;
+  if (n == 0)
+    return 0;
   memmove(rx->buf, rx->buf + n, rx->used - n);
   rx->used -= n;
   rx->frame_size = 0;
