@@ -1,0 +1,94 @@
+// Degenerate inputs: each gives a clear error, never a calibration.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/calib/mag_calibration.hpp"
+#include "core/calib_cloud.hpp"
+
+namespace sins::calib {
+namespace {
+
+void expectError(const MagCalibrationResult& r, const std::string& words) {
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find(words), std::string::npos) << "error was: " << r.error;
+}
+
+TEST(CalibDegenerate, TooFewPoints) {
+  const auto pts = test::sphereCloud(test::harshTruth(), 9, 0.015, 1);
+  expectError(calibrateMagnetometer(pts), "only 9 points: at least 10");
+  expectError(calibrateMagnetometer({}), "only 0 points");
+}
+
+TEST(CalibDegenerate, NaNAndInfinity) {
+  auto pts = test::sphereCloud(test::harshTruth(), 200, 0.015, 2);
+  pts[17].y() = std::numeric_limits<double>::quiet_NaN();
+  expectError(calibrateMagnetometer(pts), "1 points contain NaN or infinite values (the first is point 17)");
+  pts[17].y() = 1.0;
+  pts[3].z() = std::numeric_limits<double>::infinity();
+  pts[150].x() = -std::numeric_limits<double>::infinity();
+  expectError(calibrateMagnetometer(pts), "2 points contain NaN or infinite values (the first is point 3)");
+}
+
+TEST(CalibDegenerate, CoplanarCircle) {
+  // Turned about the sensor Z axis only: a circle (with 15 nT noise) in a plane.
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.015);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 500; ++i) {
+    const double a = 0.0126 * i;
+    pts.emplace_back(30 + 45 * std::cos(a) + noise(rng), -10 + 40 * std::sin(a) + noise(rng),
+                     20 + noise(rng));
+  }
+  expectError(calibrateMagnetometer(pts), "all points lie on a plane");
+  MagCalibrationParams offset_only;
+  offset_only.model = MagModel::kOffsetOnly;
+  expectError(calibrateMagnetometer(pts, offset_only), "all points lie on a plane");
+}
+
+TEST(CalibDegenerate, Collinear) {
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 100; ++i) {
+    pts.push_back(Eigen::Vector3d(1, 2, 3) + 0.5 * i * Eigen::Vector3d(0.3, -0.2, 0.9));
+  }
+  expectError(calibrateMagnetometer(pts), "all points lie on a line");
+}
+
+TEST(CalibDegenerate, IdenticalPoints) {
+  const std::vector<Eigen::Vector3d> pts(50, Eigen::Vector3d(10, 20, 30));
+  expectError(calibrateMagnetometer(pts), "all points are identical");
+}
+
+TEST(CalibDegenerate, HyperboloidCloudIsRejected) {
+  // Points on the one-sheet hyperboloid x^2 + y^2 - z^2 = 40^2 (|z| <= 40), shifted.
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> lon(-3.14159, 3.14159), zed(-40.0, 40.0);
+  std::normal_distribution<double> noise(0.0, 0.015);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 2000; ++i) {
+    const double z = zed(rng);
+    const double rho = std::sqrt(1600.0 + z * z);
+    const double a = lon(rng);
+    pts.emplace_back(5 + rho * std::cos(a) + noise(rng), -7 + rho * std::sin(a) + noise(rng),
+                     3 + z + noise(rng));
+  }
+  const MagCalibrationResult r = calibrateMagnetometer(pts);
+  expectError(r, "do not lie on an ellipsoid");
+  EXPECT_NE(r.error.find("hyperboloid"), std::string::npos) << r.error;
+  MagCalibrationParams full;
+  full.model = MagModel::kFull;
+  expectError(calibrateMagnetometer(pts, full), "hyperboloid");
+  MagCalibrationParams diagonal;
+  diagonal.model = MagModel::kDiagonal;
+  expectError(calibrateMagnetometer(pts, diagonal), "hyperboloid");
+}
+
+TEST(CalibDegenerate, MismatchedAccelerometerLength) {
+  const auto pts = test::sphereCloud(test::harshTruth(), 100, 0.015, 5);
+  const std::vector<Eigen::Vector3d> acc(99, Eigen::Vector3d(0, 0, 9.81));
+  expectError(calibrateMagnetometer(pts, {}, acc), "paired one to one");
+}
+
+}  // namespace
+}  // namespace sins::calib
