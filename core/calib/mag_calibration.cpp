@@ -31,19 +31,19 @@ std::string printf2(const char* fmt, double a, double b = 0.0, double c = 0.0, d
   return buf;
 }
 
-// Empty string if the cloud spans three dimensions, else the reason it does not.
-std::string checkSpread(std::span<const Eigen::Vector3d> points) {
-  const Conditioning c = computeConditioning(points);
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) {
-    const Eigen::Vector3d d = p - c.centre_uT;
-    scatter += d * d.transpose();
-  }
+// Empty string if the cloud spans three dimensions, else the reason it does not. The scatter
+// matrix about the mean is read off the quadric normals (column d holds sums of x^2, 2xy, ...).
+std::string checkSpread(const QuadricNormals& normals) {
+  const auto& S = normals.S;
+  Eigen::Matrix3d scatter;
+  scatter << S(0, 9), 0.5 * S(3, 9), 0.5 * S(4, 9),  //
+      0.5 * S(3, 9), S(1, 9), 0.5 * S(5, 9),         //
+      0.5 * S(4, 9), 0.5 * S(5, 9), S(2, 9);
   const Eigen::Vector3d lam =
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter, Eigen::EigenvaluesOnly)
           .eigenvalues()
           .cwiseMax(0.0);
-  if (!(lam(2) > 0.0)) {
+  if (!(lam(2) > 1e-18 * static_cast<double>(normals.count))) {
     return "all points are identical: the sensor did not move or is stuck";
   }
   if (std::sqrt(lam(1) / lam(2)) < kFlatRatio) {
@@ -70,7 +70,15 @@ double coveredPercentAround(std::span<const Eigen::Vector3d> points,
   return 100.0 * static_cast<double>(covered) / kSphereCellCount;
 }
 
-double medianOf(std::vector<double> v) {
+// Median of at most ~10,000 evenly strided values: plenty for a robust sigma, and it keeps
+// the rejection pass linear and cheap at 100,000 points.
+double medianOf(const std::vector<double>& values) {
+  const std::size_t stride = std::max<std::size_t>(1, values.size() / 10000);
+  std::vector<double> v;
+  v.reserve(values.size() / stride + 1);
+  for (std::size_t i = 0; i < values.size(); i += stride) {
+    v.push_back(values[i]);
+  }
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
   return *mid;
@@ -130,18 +138,19 @@ MagCalibrationResult calibrateMagnetometer(std::span<const Eigen::Vector3d> poin
                            "%.0f); remove invalid samples before fitting",
                            static_cast<double>(bad), static_cast<double>(first_bad)));
   }
-  if (std::string spread = checkSpread(points); !spread.empty()) {
+  // Conditioning on all points is kept for the refits: the origin only has to stay inside the
+  // ellipsoid (see quadric_fit.hpp), which dropping a few outliers does not change.
+  const Conditioning conditioning = computeConditioning(points);
+  const QuadricNormals all_normals = accumulateQuadricNormals(points, conditioning);
+  if (std::string spread = checkSpread(all_normals); !spread.empty()) {
     return failure(std::move(spread));
   }
-
-  const Conditioning all_conditioning = computeConditioning(points);
-  const QuadricNormals all_normals = accumulateQuadricNormals(points, all_conditioning);
 
   MagModel model = params.model;
   std::string reason;
   if (model == MagModel::kAuto) {
     const QuadricFit sphere =
-        solveQuadric(all_normals, all_conditioning, MagModel::kOffsetOnly, 0.0);
+        solveQuadric(all_normals, conditioning, MagModel::kOffsetOnly, 0.0);
     if (!sphere.ok) {
       return failure(sphere.error);
     }
@@ -171,7 +180,7 @@ MagCalibrationResult calibrateMagnetometer(std::span<const Eigen::Vector3d> poin
 
   // Fit, reject outliers on the radial residual, refit until the inlier set settles.
   std::vector<std::uint8_t> keep(n, 1);
-  QuadricFit fit = solveQuadric(all_normals, all_conditioning, model, params.reference_field_uT);
+  QuadricFit fit = solveQuadric(all_normals, conditioning, model, params.reference_field_uT);
   std::vector<double> residual(n);
   for (int iteration = 0; fit.ok && iteration < params.outlier_iterations; ++iteration) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -202,9 +211,8 @@ MagCalibrationResult calibrateMagnetometer(std::span<const Eigen::Vector3d> poin
       break;
     }
     keep = std::move(next);
-    const Conditioning c = computeConditioning(points, keep);
-    fit = solveQuadric(accumulateQuadricNormals(points, c, keep), c, model,
-                       params.reference_field_uT);
+    fit = solveQuadric(removeRejectedPoints(all_normals, points, conditioning, keep),
+                       conditioning, model, params.reference_field_uT);
   }
   if (!fit.ok) {
     return failure(fit.error);

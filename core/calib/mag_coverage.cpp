@@ -69,28 +69,31 @@ Eigen::Vector3d MagCoverage::nextDirection() const {
     empty[static_cast<std::size_t>(c)] =
         state_.counts[static_cast<std::size_t>(c)] < params_.min_points_per_cell;
   }
-  const double cos_radius = std::cos(params_.hole_radius_deg * kDegToRad);
-  // Score each empty cell by the number of empty cells around it; the best one is the middle
-  // of the largest hole. Return the mean direction of that hole's cells.
-  int best_score = 0;
-  Eigen::Vector3d best = Eigen::Vector3d::Zero();
+  // The middle of the largest hole: the empty cell whose centre is farthest from every covered
+  // cell (the centre of the largest empty cap, sampled at the 100 cell centres).
+  // The two poles are candidates too: no cell centre lies on them, and a polar hole (the board
+  // never turned upside down) is the most common one.
+  std::array<Eigen::Vector3d, kSphereCellCount + 2> candidates;
+  candidates[0] = Eigen::Vector3d::UnitZ();
+  candidates[1] = -Eigen::Vector3d::UnitZ();
   for (int c = 0; c < kSphereCellCount; ++c) {
-    if (!empty[static_cast<std::size_t>(c)]) {
+    candidates[static_cast<std::size_t>(c) + 2] = sphereCellCentre(c);
+  }
+  double best_distance = -1.0;
+  Eigen::Vector3d best = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& centre : candidates) {
+    if (!empty[static_cast<std::size_t>(sphereCellIndex(centre))]) {
       continue;
     }
-    const Eigen::Vector3d centre = sphereCellCentre(c);
-    int score = 0;
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    double nearest = 4.0;  // smallest chord to a covered cell
     for (int o = 0; o < kSphereCellCount; ++o) {
-      const Eigen::Vector3d other = sphereCellCentre(o);
-      if (empty[static_cast<std::size_t>(o)] && centre.dot(other) >= cos_radius) {
-        ++score;
-        sum += other;
+      if (!empty[static_cast<std::size_t>(o)]) {
+        nearest = std::min(nearest, (centre - sphereCellCentre(o)).norm());
       }
     }
-    if (score > best_score) {
-      best_score = score;
-      best = sum.norm() > 1e-9 ? Eigen::Vector3d(sum.normalized()) : centre;
+    if (nearest > best_distance) {
+      best_distance = nearest;
+      best = centre;
     }
   }
   return best;

@@ -23,7 +23,6 @@ namespace sins::calib {
 struct MagCoverageParams {
   int min_points_per_cell = 1;       ///< a cell counts as covered from this many points
   double recentre_fraction = 0.02;   ///< rebin when the centre moves by this x radius
-  double hole_radius_deg = 40.0;     ///< empty cells this close count as one hole (next hint)
 };
 
 /// Where the centred direction comes from.

@@ -76,36 +76,63 @@ Conditioning computeConditioning(std::span<const Eigen::Vector3d> points_uT,
   return c;
 }
 
-QuadricNormals accumulateQuadricNormals(std::span<const Eigen::Vector3d> points_uT,
-                                        const Conditioning& conditioning,
-                                        std::span<const std::uint8_t> keep) {
-  // Upper triangle only, in plain arrays: 55 multiply-adds per point, no design matrix.
-  double acc[10][10] = {};
+namespace {
+
+// phi of conditioned points, a block at a time, so that S += Phi Phi' runs as one small
+// matrix product (SIMD) instead of 55 scalar updates per point; no full design matrix.
+template <typename Select>
+void accumulateBlocks(std::span<const Eigen::Vector3d> points_uT,
+                      const Conditioning& conditioning, double sign, Select select,
+                      QuadricNormals* normals) {
+  constexpr Eigen::Index kBlock = 256;
+  Eigen::Matrix<double, 10, kBlock> phi;
   const double inv_scale = 1.0 / conditioning.scale_uT;
-  std::size_t n = 0;
+  Eigen::Index filled = 0;
+  auto flush = [&] {
+    if (filled > 0) {
+      normals->S.noalias() +=
+          sign * (phi.leftCols(filled) * phi.leftCols(filled).transpose());
+      filled = 0;
+    }
+  };
   for (std::size_t i = 0; i < points_uT.size(); ++i) {
-    if (!kept(keep, i)) {
+    if (!select(i)) {
       continue;
     }
     const Eigen::Vector3d x = (points_uT[i] - conditioning.centre_uT) * inv_scale;
-    const double phi[10] = {x.x() * x.x(),       x.y() * x.y(),       x.z() * x.z(),
-                            2.0 * x.x() * x.y(), 2.0 * x.x() * x.z(), 2.0 * x.y() * x.z(),
-                            2.0 * x.x(),         2.0 * x.y(),         2.0 * x.z(),
-                            1.0};
-    for (int r = 0; r < 10; ++r) {
-      for (int col = r; col < 10; ++col) {
-        acc[r][col] += phi[r] * phi[col];
-      }
+    phi.col(filled) << x.x() * x.x(), x.y() * x.y(), x.z() * x.z(), 2.0 * x.x() * x.y(),
+        2.0 * x.x() * x.z(), 2.0 * x.y() * x.z(), 2.0 * x.x(), 2.0 * x.y(), 2.0 * x.z(), 1.0;
+    ++filled;
+    if (sign > 0.0) {
+      ++normals->count;
+    } else {
+      --normals->count;
     }
-    ++n;
+    if (filled == kBlock) {
+      flush();
+    }
   }
+  flush();
+}
+
+}  // namespace
+
+QuadricNormals accumulateQuadricNormals(std::span<const Eigen::Vector3d> points_uT,
+                                        const Conditioning& conditioning,
+                                        std::span<const std::uint8_t> keep) {
   QuadricNormals normals;
-  normals.count = n;
-  for (int r = 0; r < 10; ++r) {
-    for (int col = r; col < 10; ++col) {
-      normals.S(r, col) = normals.S(col, r) = acc[r][col];
-    }
-  }
+  accumulateBlocks(points_uT, conditioning, 1.0, [&](std::size_t i) { return kept(keep, i); },
+                   &normals);
+  return normals;
+}
+
+QuadricNormals removeRejectedPoints(const QuadricNormals& all_normals,
+                                    std::span<const Eigen::Vector3d> points_uT,
+                                    const Conditioning& conditioning,
+                                    std::span<const std::uint8_t> keep) {
+  QuadricNormals normals = all_normals;
+  accumulateBlocks(points_uT, conditioning, -1.0, [&](std::size_t i) { return !keep[i]; },
+                   &normals);
   return normals;
 }
 

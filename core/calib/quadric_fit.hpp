@@ -38,6 +38,13 @@ QuadricNormals accumulateQuadricNormals(std::span<const Eigen::Vector3d> points_
                                         const Conditioning& conditioning,
                                         std::span<const std::uint8_t> keep = {});
 
+/// all_normals (accumulated over every point) minus the points whose keep flag is 0: costs
+/// O(rejected points), which makes each outlier-rejection refit nearly free.
+QuadricNormals removeRejectedPoints(const QuadricNormals& all_normals,
+                                    std::span<const Eigen::Vector3d> points_uT,
+                                    const Conditioning& conditioning,
+                                    std::span<const std::uint8_t> keep);
+
 struct QuadricFit {
   bool ok = false;
   std::string error;
