@@ -1,0 +1,587 @@
+#include "io/calib/mag_calibration_file.hpp"
+
+#include <Eigen/Cholesky>
+#include <QDateTime>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "sins/version.hpp"
+
+namespace sins::io {
+namespace {
+
+constexpr const char* kFormatName = "sins-studio magnetometer calibration";
+constexpr int kFormatVersion = 1;
+constexpr const char* kModelText = "m_cal = W (m_raw - b)";
+
+// 17 significant digits, locale independent (Qt sets the C locale from the environment).
+std::string number17(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+  return std::string(buf, res.ptr);
+}
+
+// A C float literal: needs a '.' or an exponent before the 'f' suffix.
+std::string cFloatLiteral(double v) {
+  std::string s = number17(v);
+  if (s.find_first_of(".e") == std::string::npos) {
+    s += ".0";
+  }
+  return s + "f";
+}
+
+bool parseDouble(const std::string& text, double* out) {
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  while (first < last && (*first == ' ' || *first == '\t')) {
+    ++first;
+  }
+  if (first < last && *first == '+') {
+    ++first;
+  }
+  const auto res = std::from_chars(first, last, *out);
+  return res.ec == std::errc() && std::isfinite(*out);
+}
+
+// Numbers separated by spaces, commas or braces; false if any token is not a finite number.
+bool parseNumberList(const std::string& text, std::vector<double>* out) {
+  std::string cleaned = text;
+  for (char& c : cleaned) {
+    if (c == ',' || c == '{' || c == '}' || c == '\t') {
+      c = ' ';
+    }
+  }
+  std::istringstream ss(cleaned);
+  std::string token;
+  out->clear();
+  while (ss >> token) {
+    if (!token.empty() && (token.back() == 'f' || token.back() == 'F')) {
+      token.pop_back();
+    }
+    double v = 0.0;
+    if (!parseDouble(token, &v)) {
+      return false;
+    }
+    out->push_back(v);
+  }
+  return true;
+}
+
+std::string validateCalibration(const calib::MagCalibration& cal) {
+  std::string errors;
+  const Eigen::Matrix3d& W = cal.soft_iron_W;
+  if ((W - W.transpose()).norm() > 1e-9 * W.norm() || W.llt().info() != Eigen::Success) {
+    errors += "soft_iron_W: must be a symmetric positive definite 3x3 matrix\n";
+  }
+  if (!(cal.field_uT > 0.0)) {
+    errors += "field_uT: must be a positive number of microtesla\n";
+  }
+  return errors;
+}
+
+MagCalibrationFileResult finish(MagCalibrationRecord record, std::string errors) {
+  MagCalibrationFileResult r;
+  if (errors.empty()) {
+    errors = validateCalibration(record.calibration);
+  }
+  if (!errors.empty()) {
+    errors.pop_back();  // trailing newline
+    r.error = std::move(errors);
+    return r;
+  }
+  r.ok = true;
+  r.record = std::move(record);
+  return r;
+}
+
+// ---- JSON -----------------------------------------------------------------------------------
+
+QJsonValue jsonNumber(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); }
+
+QJsonArray jsonVector(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+QJsonObject jsonFieldStats(const calib::FieldStats& s) {
+  return {{"mean_uT", s.mean_uT}, {"std_uT", s.std_uT}, {"min_uT", s.min_uT}, {"max_uT", s.max_uT}};
+}
+
+// Reads fields of a JSON object, collecting one error line per malformed field.
+class JsonReader {
+ public:
+  JsonReader(const QJsonObject& obj, std::string prefix, std::string* errors)
+      : obj_(obj), prefix_(std::move(prefix)), errors_(errors) {}
+
+  double number(const char* key, bool nullable = false) {
+    const QJsonValue v = obj_.value(key);
+    if (nullable && v.isNull()) {
+      return calib::kNotAvailable;
+    }
+    if (!v.isDouble() || !std::isfinite(v.toDouble())) {
+      fail(key, nullable ? "must be a finite number or null" : "must be a finite number");
+      return 0.0;
+    }
+    return v.toDouble();
+  }
+  std::size_t count(const char* key) {
+    const double v = number(key);
+    if (v < 0.0 || v != std::floor(v)) {
+      fail(key, "must be a non-negative whole number");
+      return 0;
+    }
+    return static_cast<std::size_t>(v);
+  }
+  std::string text(const char* key) {
+    const QJsonValue v = obj_.value(key);
+    if (!v.isString()) {
+      fail(key, "must be a string");
+      return {};
+    }
+    return v.toString().toStdString();
+  }
+  bool boolean(const char* key) {
+    const QJsonValue v = obj_.value(key);
+    if (!v.isBool()) {
+      fail(key, "must be true or false");
+      return false;
+    }
+    return v.toBool();
+  }
+  std::vector<double> numbers(const char* key, qsizetype n) {
+    const QJsonValue v = obj_.value(key);
+    std::vector<double> out;
+    if (!v.isArray() || v.toArray().size() != n) {
+      fail(key, "must be an array of " + std::to_string(n) + " finite numbers");
+      return std::vector<double>(static_cast<std::size_t>(n), 0.0);
+    }
+    for (const QJsonValue& e : v.toArray()) {
+      if (!e.isDouble() || !std::isfinite(e.toDouble())) {
+        fail(key, "must be an array of " + std::to_string(n) + " finite numbers");
+        return std::vector<double>(static_cast<std::size_t>(n), 0.0);
+      }
+      out.push_back(e.toDouble());
+    }
+    return out;
+  }
+  Eigen::Vector3d vector3(const char* key) {
+    const auto v = numbers(key, 3);
+    return {v[0], v[1], v[2]};
+  }
+  QJsonObject object(const char* key) {
+    const QJsonValue v = obj_.value(key);
+    if (!v.isObject()) {
+      fail(key, "must be an object");
+    }
+    return v.toObject();
+  }
+  QJsonValue raw(const char* key) const { return obj_.value(key); }
+  std::string path(const char* key) const { return prefix_ + key; }
+  void fail(const char* key, const std::string& why) { *errors_ += path(key) + ": " + why + "\n"; }
+
+ private:
+  QJsonObject obj_;
+  std::string prefix_;
+  std::string* errors_;
+};
+
+calib::FieldStats readFieldStats(JsonReader& parent, const char* key, std::string* errors) {
+  JsonReader r(parent.object(key), parent.path(key) + ".", errors);
+  calib::FieldStats s;
+  s.mean_uT = r.number("mean_uT");
+  s.std_uT = r.number("std_uT");
+  s.min_uT = r.number("min_uT");
+  s.max_uT = r.number("max_uT");
+  return s;
+}
+
+}  // namespace
+
+MagCalibrationRecord makeMagCalibrationRecord(const calib::MagCalibrationResult& result,
+                                              std::uint16_t rm3100_cycle_count) {
+  MagCalibrationRecord r;
+  r.calibration = result.calibration;
+  r.metrics = result.metrics;
+  r.model_reason = result.model_reason;
+  r.accepted = result.acceptance.accepted;
+  r.failed_checks = result.acceptance.failed_checks;
+  r.rm3100_cycle_count = rm3100_cycle_count;
+  r.created_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+  r.app_version = kVersion;
+  return r;
+}
+
+std::string magCalibrationToJson(const MagCalibrationRecord& rec) {
+  const calib::MagCalibration& cal = rec.calibration;
+  const calib::MagCalibrationMetrics& m = rec.metrics;
+  QJsonArray W;
+  for (int i = 0; i < 3; ++i) {
+    W.append(QJsonArray{cal.soft_iron_W(i, 0), cal.soft_iron_W(i, 1), cal.soft_iron_W(i, 2)});
+  }
+  QJsonArray cells;
+  for (int c : m.cell_counts) {
+    cells.append(c);
+  }
+  QJsonArray failed;
+  for (const auto& f : rec.failed_checks) {
+    failed.append(QString::fromStdString(f));
+  }
+  QJsonObject metrics{
+      {"sample_count", static_cast<double>(m.sample_count)},
+      {"inlier_count", static_cast<double>(m.inlier_count)},
+      {"outlier_count", static_cast<double>(m.outlier_count)},
+      {"field_uT", m.field_uT},
+      {"fit_error_uT", m.fit_error_uT},
+      {"fit_error_percent", m.fit_error_percent},
+      {"variance_percent", m.variance_percent},
+      {"gaps_percent", m.gaps_percent},
+      {"wobble_percent", m.wobble_percent},
+      {"raw_field", jsonFieldStats(m.raw_field)},
+      {"calibrated_field", jsonFieldStats(m.calibrated_field)},
+      {"condition_number", m.condition_number},
+      {"hard_iron_sigma_uT", jsonVector(m.hard_iron_sigma_uT)},
+      {"dip_angle_mean_deg", jsonNumber(m.dip_angle_mean_deg)},
+      {"dip_angle_std_deg", jsonNumber(m.dip_angle_std_deg)},
+      {"cell_counts", cells},
+  };
+  QJsonObject root{
+      {"format", kFormatName},
+      {"format_version", kFormatVersion},
+      {"model", kModelText},
+      {"fit_model", calib::magModelName(cal.model)},
+      {"units",
+       QJsonObject{{"m_raw", "uT"}, {"m_cal", "uT"}, {"hard_iron", "uT"},
+                   {"soft_iron", "dimensionless"}, {"field", "uT"}}},
+      {"sensor", QJsonObject{{"device", "PNI RM3100"},
+                             {"frame", "magnetometer sensor frame"},
+                             {"axis_order", QJsonArray{"X", "Y", "Z"}},
+                             {"rm3100_cycle_count", static_cast<int>(rec.rm3100_cycle_count)}}},
+      {"hard_iron_uT", jsonVector(cal.hard_iron_uT)},
+      {"soft_iron_W", W},
+      {"soft_iron_layout", "row-major, W[row][column]"},
+      {"field_uT", cal.field_uT},
+      {"sample_count", static_cast<double>(m.sample_count)},
+      {"created_utc", QString::fromStdString(rec.created_utc)},
+      {"app_version", QString::fromStdString(rec.app_version)},
+      {"model_reason", QString::fromStdString(rec.model_reason)},
+      {"acceptance", QJsonObject{{"accepted", rec.accepted}, {"failed_checks", failed}}},
+      {"metrics", metrics},
+  };
+  return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
+}
+
+MagCalibrationFileResult magCalibrationFromJson(const std::string& json) {
+  QJsonParseError parse_error;
+  const QJsonDocument doc =
+      QJsonDocument::fromJson(QByteArray::fromStdString(json), &parse_error);
+  if (parse_error.error != QJsonParseError::NoError || !doc.isObject()) {
+    MagCalibrationFileResult r;
+    r.error = "not a JSON object: " + parse_error.errorString().toStdString() + " at byte " +
+              std::to_string(parse_error.offset);
+    return r;
+  }
+  std::string errors;
+  JsonReader root(doc.object(), "", &errors);
+  MagCalibrationRecord rec;
+  if (root.raw("format").toString() != QLatin1String(kFormatName)) {
+    root.fail("format", std::string("must be \"") + kFormatName + "\"");
+  }
+  if (root.raw("format_version").toInt(-1) != kFormatVersion) {
+    root.fail("format_version", "must be " + std::to_string(kFormatVersion));
+  }
+  if (root.raw("model").toString() != QLatin1String(kModelText)) {
+    root.fail("model", std::string("must be \"") + kModelText + "\"");
+  }
+  if (!calib::magModelFromName(root.text("fit_model"), &rec.calibration.model) ||
+      rec.calibration.model == calib::MagModel::kAuto) {
+    root.fail("fit_model", "must be one of offset, diagonal, full");
+  }
+  {
+    JsonReader sensor(root.object("sensor"), "sensor.", &errors);
+    const double cc = sensor.number("rm3100_cycle_count");
+    if (cc < 1.0 || cc > 65535.0 || cc != std::floor(cc)) {
+      sensor.fail("rm3100_cycle_count", "must be a whole number from 1 to 65535");
+    } else {
+      rec.rm3100_cycle_count = static_cast<std::uint16_t>(cc);
+    }
+  }
+  rec.calibration.hard_iron_uT = root.vector3("hard_iron_uT");
+  {
+    const QJsonValue w = root.raw("soft_iron_W");
+    bool good = w.isArray() && w.toArray().size() == 3;
+    for (int i = 0; good && i < 3; ++i) {
+      const QJsonValue row = w.toArray().at(i);
+      good = row.isArray() && row.toArray().size() == 3;
+      for (int j = 0; good && j < 3; ++j) {
+        const QJsonValue e = row.toArray().at(j);
+        good = e.isDouble() && std::isfinite(e.toDouble());
+        rec.calibration.soft_iron_W(i, j) = e.toDouble();
+      }
+    }
+    if (!good) {
+      root.fail("soft_iron_W", "must be 3 rows of 3 finite numbers");
+      rec.calibration.soft_iron_W.setIdentity();
+    }
+  }
+  rec.calibration.field_uT = root.number("field_uT");
+  rec.created_utc = root.text("created_utc");
+  if (!rec.created_utc.empty() &&
+      !QDateTime::fromString(QString::fromStdString(rec.created_utc), Qt::ISODate).isValid()) {
+    root.fail("created_utc", "must be an ISO 8601 date and time");
+  }
+  rec.app_version = root.text("app_version");
+  rec.model_reason = root.text("model_reason");
+  {
+    JsonReader acc(root.object("acceptance"), "acceptance.", &errors);
+    rec.accepted = acc.boolean("accepted");
+    const QJsonValue f = acc.raw("failed_checks");
+    if (!f.isArray()) {
+      acc.fail("failed_checks", "must be an array of strings");
+    } else {
+      for (const QJsonValue& e : f.toArray()) {
+        rec.failed_checks.push_back(e.toString().toStdString());
+      }
+    }
+  }
+  {
+    JsonReader m(root.object("metrics"), "metrics.", &errors);
+    calib::MagCalibrationMetrics& x = rec.metrics;
+    x.sample_count = m.count("sample_count");
+    x.inlier_count = m.count("inlier_count");
+    x.outlier_count = m.count("outlier_count");
+    x.field_uT = m.number("field_uT");
+    x.fit_error_uT = m.number("fit_error_uT");
+    x.fit_error_percent = m.number("fit_error_percent");
+    x.variance_percent = m.number("variance_percent");
+    x.gaps_percent = m.number("gaps_percent");
+    x.wobble_percent = m.number("wobble_percent");
+    x.raw_field = readFieldStats(m, "raw_field", &errors);
+    x.calibrated_field = readFieldStats(m, "calibrated_field", &errors);
+    x.condition_number = m.number("condition_number");
+    x.hard_iron_sigma_uT = m.vector3("hard_iron_sigma_uT");
+    x.dip_angle_mean_deg = m.number("dip_angle_mean_deg", true);
+    x.dip_angle_std_deg = m.number("dip_angle_std_deg", true);
+    const auto cells = m.numbers("cell_counts", calib::kSphereCellCount);
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      x.cell_counts[c] = static_cast<int>(cells[c]);
+    }
+  }
+  const double samples = root.number("sample_count");
+  if (samples != static_cast<double>(rec.metrics.sample_count)) {
+    root.fail("sample_count", "must equal metrics.sample_count");
+  }
+  return finish(std::move(rec), std::move(errors));
+}
+
+// ---- C header -------------------------------------------------------------------------------
+
+std::string magCalibrationToCHeader(const MagCalibrationRecord& rec) {
+  const calib::MagCalibration& cal = rec.calibration;
+  std::ostringstream h;
+  h << "/* Magnetometer calibration, generated by SINS Studio " << rec.app_version << " on "
+    << rec.created_utc << ".\n"
+    << " * Model: m_cal = W (m_raw - b), all in microtesla (uT), in the RM3100 sensor frame,\n"
+    << " * axis order X, Y, Z. W = mag_soft_iron (row-major), b = mag_hard_iron.\n"
+    << " * Fit model " << calib::magModelName(cal.model) << ", " << rec.metrics.sample_count
+    << " samples, accepted: " << (rec.accepted ? "yes" : "no") << ". */\n"
+    << "#ifndef SINS_MAG_CALIBRATION_H\n#define SINS_MAG_CALIBRATION_H\n\n"
+    << "#define MAG_CAL_RM3100_CYCLE_COUNT " << rec.rm3100_cycle_count << "\n\n"
+    << "static const float mag_field_uT = " << cFloatLiteral(cal.field_uT) << ";\n"
+    << "static const float mag_hard_iron[3] = {" << cFloatLiteral(cal.hard_iron_uT.x()) << ", "
+    << cFloatLiteral(cal.hard_iron_uT.y()) << ", " << cFloatLiteral(cal.hard_iron_uT.z())
+    << "};\n"
+    << "static const float mag_soft_iron[3][3] = {\n";
+  for (int i = 0; i < 3; ++i) {
+    h << "    {" << cFloatLiteral(cal.soft_iron_W(i, 0)) << ", "
+      << cFloatLiteral(cal.soft_iron_W(i, 1)) << ", " << cFloatLiteral(cal.soft_iron_W(i, 2))
+      << "}" << (i < 2 ? "," : "") << "\n";
+  }
+  h << "};\n\n#endif /* SINS_MAG_CALIBRATION_H */\n";
+  return h.str();
+}
+
+MagCalibrationFileResult magCalibrationFromCHeader(const std::string& header) {
+  std::string errors;
+  MagCalibrationRecord rec;
+  // The initialiser text of a declaration: between '=' and ';' after `name`.
+  auto initialiser = [&](const std::string& name, std::size_t n, std::vector<double>* out) {
+    const std::size_t at = header.find(name);
+    const std::size_t eq = at == std::string::npos ? at : header.find('=', at);
+    const std::size_t end = eq == std::string::npos ? eq : header.find(';', eq);
+    if (end == std::string::npos || !parseNumberList(header.substr(eq + 1, end - eq - 1), out) ||
+        out->size() != n) {
+      errors += name + ": missing or not " + std::to_string(n) + " numbers\n";
+      out->assign(n, 0.0);
+    }
+  };
+  std::vector<double> v;
+  initialiser("mag_field_uT", 1, &v);
+  rec.calibration.field_uT = v[0];
+  initialiser("mag_hard_iron[3]", 3, &v);
+  rec.calibration.hard_iron_uT = Eigen::Vector3d(v[0], v[1], v[2]);
+  initialiser("mag_soft_iron[3][3]", 9, &v);
+  for (int k = 0; k < 9; ++k) {
+    rec.calibration.soft_iron_W(k / 3, k % 3) = v[static_cast<std::size_t>(k)];
+  }
+  const std::string cc_key = "#define MAG_CAL_RM3100_CYCLE_COUNT";
+  const std::size_t cc_at = header.find(cc_key);
+  double cc = 0.0;
+  if (cc_at == std::string::npos ||
+      !parseDouble(header.substr(cc_at + cc_key.size(),
+                                 header.find('\n', cc_at) - cc_at - cc_key.size()),
+                   &cc) ||
+      cc < 1.0 || cc > 65535.0) {
+    errors += "MAG_CAL_RM3100_CYCLE_COUNT: missing or not a whole number from 1 to 65535\n";
+  } else {
+    rec.rm3100_cycle_count = static_cast<std::uint16_t>(cc);
+  }
+  return finish(std::move(rec), std::move(errors));
+}
+
+// ---- INI ------------------------------------------------------------------------------------
+
+std::string magCalibrationToIni(const MagCalibrationRecord& rec) {
+  const calib::MagCalibration& cal = rec.calibration;
+  std::ostringstream s;
+  s << "; SINS Studio magnetometer calibration: m_cal = W (m_raw - b), microtesla (uT),\n"
+    << "; RM3100 sensor frame, axis order X Y Z; soft_iron_W is row-major.\n"
+    << "[mag_calibration]\n"
+    << "model=" << calib::magModelName(cal.model) << "\n"
+    << "field_uT=" << number17(cal.field_uT) << "\n"
+    << "hard_iron_uT=" << number17(cal.hard_iron_uT.x()) << " " << number17(cal.hard_iron_uT.y())
+    << " " << number17(cal.hard_iron_uT.z()) << "\n"
+    << "soft_iron_W=";
+  for (int k = 0; k < 9; ++k) {
+    s << number17(cal.soft_iron_W(k / 3, k % 3)) << (k < 8 ? " " : "\n");
+  }
+  s << "rm3100_cycle_count=" << rec.rm3100_cycle_count << "\n"
+    << "sample_count=" << rec.metrics.sample_count << "\n"
+    << "created_utc=" << rec.created_utc << "\n"
+    << "app_version=" << rec.app_version << "\n";
+  return s.str();
+}
+
+MagCalibrationFileResult magCalibrationFromIni(const std::string& ini) {
+  std::string errors;
+  MagCalibrationRecord rec;
+  std::istringstream in(ini);
+  std::string line;
+  std::string section;
+  std::vector<std::pair<std::string, std::string>> entries;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') {
+      line.pop_back();
+    }
+    if (line.empty() || line[0] == ';' || line[0] == '#') {
+      continue;
+    }
+    if (line[0] == '[') {
+      section = line;
+      continue;
+    }
+    const std::size_t eq = line.find('=');
+    if (section == "[mag_calibration]" && eq != std::string::npos) {
+      entries.emplace_back(line.substr(0, eq), line.substr(eq + 1));
+    }
+  }
+  auto value = [&](const std::string& key) -> const std::string* {
+    for (const auto& [k, v] : entries) {
+      if (k == key) {
+        return &v;
+      }
+    }
+    errors += key + ": missing from [mag_calibration]\n";
+    return nullptr;
+  };
+  auto numbers = [&](const std::string& key, std::size_t n) {
+    std::vector<double> v;
+    if (const std::string* text = value(key)) {
+      if (!parseNumberList(*text, &v) || v.size() != n) {
+        errors += key + ": must be " + std::to_string(n) + " finite numbers\n";
+        v.clear();
+      }
+    }
+    v.resize(n, 0.0);
+    return v;
+  };
+  if (const std::string* m = value("model")) {
+    if (!calib::magModelFromName(*m, &rec.calibration.model) ||
+        rec.calibration.model == calib::MagModel::kAuto) {
+      errors += "model: must be one of offset, diagonal, full\n";
+    }
+  }
+  rec.calibration.field_uT = numbers("field_uT", 1)[0];
+  const auto b = numbers("hard_iron_uT", 3);
+  rec.calibration.hard_iron_uT = Eigen::Vector3d(b[0], b[1], b[2]);
+  const auto w = numbers("soft_iron_W", 9);
+  for (int k = 0; k < 9; ++k) {
+    rec.calibration.soft_iron_W(k / 3, k % 3) = w[static_cast<std::size_t>(k)];
+  }
+  const double cc = numbers("rm3100_cycle_count", 1)[0];
+  if (cc < 1.0 || cc > 65535.0 || cc != std::floor(cc)) {
+    errors += "rm3100_cycle_count: must be a whole number from 1 to 65535\n";
+  } else {
+    rec.rm3100_cycle_count = static_cast<std::uint16_t>(cc);
+  }
+  const double n = numbers("sample_count", 1)[0];
+  rec.metrics.sample_count = n >= 0.0 ? static_cast<std::size_t>(n) : 0;
+  if (const std::string* d = value("created_utc")) {
+    rec.created_utc = *d;
+  }
+  if (const std::string* v = value("app_version")) {
+    rec.app_version = *v;
+  }
+  return finish(std::move(rec), std::move(errors));
+}
+
+// ---- files ----------------------------------------------------------------------------------
+
+std::string writeTextFileAtomically(const QString& path, const std::string& text) {
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly)) {
+    return "cannot open " + path.toStdString() + " for writing: " +
+           file.errorString().toStdString();
+  }
+  const auto size = static_cast<qint64>(text.size());
+  if (file.write(text.data(), size) != size) {
+    const std::string why = file.errorString().toStdString();
+    file.cancelWriting();
+    return "cannot write " + path.toStdString() + ": " + why;
+  }
+  if (!file.commit()) {
+    return "cannot save " + path.toStdString() + ": " + file.errorString().toStdString();
+  }
+  return {};
+}
+
+bool readTextFile(const QString& path, std::string* text, std::string* error) {
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly)) {
+    *error = "cannot open " + path.toStdString() + ": " + file.errorString().toStdString();
+    return false;
+  }
+  *text = file.readAll().toStdString();
+  return true;
+}
+
+std::string writeMagCalibrationJsonFile(const QString& path, const MagCalibrationRecord& record) {
+  return writeTextFileAtomically(path, magCalibrationToJson(record));
+}
+
+MagCalibrationFileResult readMagCalibrationJsonFile(const QString& path) {
+  std::string text;
+  MagCalibrationFileResult r;
+  if (!readTextFile(path, &text, &r.error)) {
+    return r;
+  }
+  r = magCalibrationFromJson(text);
+  if (!r.ok) {
+    r.error = path.toStdString() + ":\n" + r.error;
+  }
+  return r;
+}
+
+}  // namespace sins::io

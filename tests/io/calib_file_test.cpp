@@ -1,0 +1,217 @@
+// Calibration files: JSON, C header and INI round trips (bit for bit) and validation errors.
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "io/calib/mag_calibration_file.hpp"
+#include "sins/version.hpp"
+
+namespace sins::io {
+namespace {
+
+// A real fit result (harsh soft iron, 1000 points) so every metric has a non-trivial value.
+MagCalibrationRecord sampleRecord() {
+  Eigen::Matrix3d W;
+  W << 1.30, 0.10, -0.10, 0.10, 0.70, 0.10, -0.10, 0.10, 1.00;
+  const Eigen::Matrix3d A = W.ldlt().solve(Eigen::Matrix3d::Identity());
+  std::mt19937 rng(77);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<Eigen::Vector3d> pts, acc;
+  for (int i = 0; i < 1000; ++i) {
+    const Eigen::Vector3d u = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+    pts.push_back(A * (50.0 * u) + Eigen::Vector3d(60, -45, 30) +
+                  0.015 * Eigen::Vector3d(g(rng), g(rng), g(rng)));
+    acc.push_back(Eigen::Vector3d(g(rng), g(rng), g(rng)));
+  }
+  const calib::MagCalibrationResult r = calib::calibrateMagnetometer(pts, {}, acc);
+  EXPECT_TRUE(r.ok) << r.error;
+  return makeMagCalibrationRecord(r, 200);
+}
+
+void expectSameCalibration(const MagCalibrationRecord& a, const MagCalibrationRecord& b) {
+  for (int i = 0; i < 9; ++i) {
+    EXPECT_EQ(a.calibration.soft_iron_W(i / 3, i % 3), b.calibration.soft_iron_W(i / 3, i % 3));
+  }
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(a.calibration.hard_iron_uT(i), b.calibration.hard_iron_uT(i));
+  }
+  EXPECT_EQ(a.calibration.field_uT, b.calibration.field_uT);
+  EXPECT_EQ(a.rm3100_cycle_count, b.rm3100_cycle_count);
+}
+
+TEST(CalibFile, JsonRoundTripsEveryFieldExactly) {
+  const MagCalibrationRecord rec = sampleRecord();
+  EXPECT_EQ(rec.app_version, std::string(kVersion));
+  const std::string json = magCalibrationToJson(rec);
+  EXPECT_NE(json.find("\"model\": \"m_cal = W (m_raw - b)\""), std::string::npos);
+  EXPECT_NE(json.find("\"rm3100_cycle_count\": 200"), std::string::npos);
+  const MagCalibrationFileResult back = magCalibrationFromJson(json);
+  ASSERT_TRUE(back.ok) << back.error;
+  expectSameCalibration(rec, back.record);
+  const auto& m = rec.metrics;
+  const auto& n = back.record.metrics;
+  EXPECT_EQ(back.record.calibration.model, rec.calibration.model);
+  EXPECT_EQ(n.sample_count, m.sample_count);
+  EXPECT_EQ(n.outlier_count, m.outlier_count);
+  EXPECT_EQ(n.fit_error_uT, m.fit_error_uT);
+  EXPECT_EQ(n.variance_percent, m.variance_percent);
+  EXPECT_EQ(n.gaps_percent, m.gaps_percent);
+  EXPECT_EQ(n.wobble_percent, m.wobble_percent);
+  EXPECT_EQ(n.raw_field.std_uT, m.raw_field.std_uT);
+  EXPECT_EQ(n.calibrated_field.max_uT, m.calibrated_field.max_uT);
+  EXPECT_EQ(n.condition_number, m.condition_number);
+  EXPECT_EQ(n.hard_iron_sigma_uT, m.hard_iron_sigma_uT);
+  EXPECT_EQ(n.dip_angle_std_deg, m.dip_angle_std_deg);
+  EXPECT_EQ(n.cell_counts, m.cell_counts);
+  EXPECT_EQ(back.record.created_utc, rec.created_utc);
+  EXPECT_EQ(back.record.model_reason, rec.model_reason);
+  EXPECT_EQ(back.record.accepted, rec.accepted);
+  EXPECT_EQ(back.record.failed_checks, rec.failed_checks);
+  // Without accelerometer data the dip metrics are null in the file and NaN again after reading.
+  MagCalibrationRecord no_dip = rec;
+  no_dip.metrics.dip_angle_mean_deg = calib::kNotAvailable;
+  const MagCalibrationFileResult nd = magCalibrationFromJson(magCalibrationToJson(no_dip));
+  ASSERT_TRUE(nd.ok) << nd.error;
+  EXPECT_TRUE(std::isnan(nd.record.metrics.dip_angle_mean_deg));
+}
+
+TEST(CalibFile, JsonFileIsWrittenAtomicallyAndReadBack) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const QString path = dir.filePath("mag_cal.json");
+  const MagCalibrationRecord rec = sampleRecord();
+  ASSERT_EQ(writeMagCalibrationJsonFile(path, rec), "");
+  MagCalibrationRecord second = rec;
+  second.calibration.field_uT = 47.5;
+  ASSERT_EQ(writeMagCalibrationJsonFile(path, second), "");  // replaces the first
+  EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files).size(), 1);  // no temporary left behind
+  const MagCalibrationFileResult back = readMagCalibrationJsonFile(path);
+  ASSERT_TRUE(back.ok) << back.error;
+  EXPECT_EQ(back.record.calibration.field_uT, 47.5);
+
+  const std::string err = writeMagCalibrationJsonFile(dir.filePath("no/such/dir/x.json"), rec);
+  EXPECT_NE(err.find("cannot open"), std::string::npos) << err;
+  const MagCalibrationFileResult missing = readMagCalibrationJsonFile(dir.filePath("none.json"));
+  EXPECT_FALSE(missing.ok);
+  EXPECT_NE(missing.error.find("cannot open"), std::string::npos) << missing.error;
+}
+
+std::string replaceOnce(std::string s, const std::string& from, const std::string& to) {
+  const std::size_t at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) {
+    s.replace(at, from.size(), to);
+  }
+  return s;
+}
+
+TEST(CalibFile, JsonErrorsNameEveryMalformedField) {
+  std::string json = magCalibrationToJson(sampleRecord());
+  json = replaceOnce(json, "\"hard_iron_uT\": [", "\"hard_iron_uT\": [\"x\", ");
+  json = replaceOnce(json, "\"field_uT\": ", "\"field_uT\": \"fifty\", \"unused\": ");
+  json = replaceOnce(json, "\"gaps_percent\"", "\"gaps_pct\"");
+  json = replaceOnce(json, "\"fit_model\": \"full\"", "\"fit_model\": \"banana\"");
+  json = replaceOnce(json, "\"mean_uT\"", "\"average\"");  // first: metrics.calibrated_field
+  const MagCalibrationFileResult r = magCalibrationFromJson(json);
+  ASSERT_FALSE(r.ok);
+  for (const char* field : {"hard_iron_uT: must be an array of 3 finite numbers",
+                            "\nfield_uT: must be a finite number",
+                            "metrics.gaps_percent: must be a finite number",
+                            "fit_model: must be one of offset, diagonal, full",
+                            "metrics.calibrated_field.mean_uT: must be a finite number"}) {
+    EXPECT_NE(r.error.find(field), std::string::npos) << field << "\nin:\n" << r.error;
+  }
+  EXPECT_FALSE(magCalibrationFromJson("{ not json").ok);
+  EXPECT_NE(magCalibrationFromJson("[1, 2]").error.find("not a JSON object"), std::string::npos);
+}
+
+TEST(CalibFile, NonPositiveDefiniteSoftIronIsRefused) {
+  MagCalibrationRecord rec = sampleRecord();
+  rec.calibration.soft_iron_W(2, 2) = -1.0;
+  for (const auto& r : {magCalibrationFromJson(magCalibrationToJson(rec)),
+                        magCalibrationFromIni(magCalibrationToIni(rec)),
+                        magCalibrationFromCHeader(magCalibrationToCHeader(rec))}) {
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.error.find("soft_iron_W: must be a symmetric positive definite"),
+              std::string::npos)
+        << r.error;
+  }
+}
+
+TEST(CalibFile, IniRoundTripsExactly) {
+  const MagCalibrationRecord rec = sampleRecord();
+  const std::string ini = magCalibrationToIni(rec);
+  EXPECT_NE(ini.find("m_cal = W (m_raw - b)"), std::string::npos);
+  const MagCalibrationFileResult back = magCalibrationFromIni(ini);
+  ASSERT_TRUE(back.ok) << back.error;
+  expectSameCalibration(rec, back.record);
+  EXPECT_EQ(back.record.metrics.sample_count, rec.metrics.sample_count);
+  EXPECT_EQ(back.record.created_utc, rec.created_utc);
+
+  const MagCalibrationFileResult bad =
+      magCalibrationFromIni("[mag_calibration]\nmodel=full\nhard_iron_uT=1 2\n");
+  ASSERT_FALSE(bad.ok);
+  EXPECT_NE(bad.error.find("hard_iron_uT: must be 3 finite numbers"), std::string::npos)
+      << bad.error;
+  EXPECT_NE(bad.error.find("soft_iron_W: missing"), std::string::npos) << bad.error;
+  EXPECT_NE(bad.error.find("field_uT: missing"), std::string::npos) << bad.error;
+}
+
+TEST(CalibFile, CHeaderRoundTripsExactly) {
+  const MagCalibrationRecord rec = sampleRecord();
+  const std::string h = magCalibrationToCHeader(rec);
+  EXPECT_NE(h.find("static const float mag_hard_iron[3] = {"), std::string::npos);
+  EXPECT_NE(h.find("static const float mag_soft_iron[3][3] = {"), std::string::npos);
+  const MagCalibrationFileResult back = magCalibrationFromCHeader(h);
+  ASSERT_TRUE(back.ok) << back.error;
+  expectSameCalibration(rec, back.record);
+  const MagCalibrationFileResult bad = magCalibrationFromCHeader("static const float x = 1;");
+  ASSERT_FALSE(bad.ok);
+  EXPECT_NE(bad.error.find("mag_hard_iron[3]: missing"), std::string::npos) << bad.error;
+}
+
+TEST(CalibFile, CHeaderCompilesWithTheCCompilerAndHoldsTheFloats) {
+  if (std::system("cc --version > /dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "no C compiler (cc) on PATH";
+  }
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  MagCalibrationRecord rec = sampleRecord();
+  rec.calibration.field_uT = 50.0;  // a whole number must still be a valid float literal
+  const std::string base = dir.path().toStdString();
+  std::ofstream(base + "/mag_calibration.h") << magCalibrationToCHeader(rec);
+  std::ofstream(base + "/main.c")
+      << "#include <stdio.h>\n#include \"mag_calibration.h\"\n"
+         "int main(void) {\n  int i, j;\n  printf(\"%.9g\\n\", (double)mag_field_uT);\n"
+         "  for (i = 0; i < 3; ++i) printf(\"%.9g\\n\", (double)mag_hard_iron[i]);\n"
+         "  for (i = 0; i < 3; ++i) for (j = 0; j < 3; ++j)\n"
+         "    printf(\"%.9g\\n\", (double)mag_soft_iron[i][j]);\n"
+         "  return MAG_CAL_RM3100_CYCLE_COUNT == 200 ? 0 : 1;\n}\n";
+  const std::string cmd = "cc -std=c99 -Wall -Wextra -Wpedantic -Werror -o " + base + "/prog " +
+                          base + "/main.c && " + base + "/prog > " + base + "/out.txt";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream out(base + "/out.txt");
+  std::vector<double> expected = {rec.calibration.field_uT};
+  for (int i = 0; i < 3; ++i) {
+    expected.push_back(rec.calibration.hard_iron_uT(i));
+  }
+  for (int i = 0; i < 9; ++i) {
+    expected.push_back(rec.calibration.soft_iron_W(i / 3, i % 3));
+  }
+  for (double e : expected) {
+    double got = 0.0;
+    ASSERT_TRUE(out >> got);
+    EXPECT_EQ(static_cast<float>(got), static_cast<float>(e));
+  }
+}
+
+}  // namespace
+}  // namespace sins::io
