@@ -1,0 +1,135 @@
+#pragma once
+// Strapdown dead reckoning of the article (Fig. 12): per IMU sample, project the body specific
+// force with the AHRS attitude C_b^n, subtract the initial specific force a_n0 (eq. 14), cancel
+// the baseline shift, apply the kinematics pattern (no vertical motion, |a| limit), integrate to
+// velocity and position (first order) and reset the velocity when it must be zero (ZUPT).
+//
+// Shape of dlaidig/vqf: Params (dead_reckoning_params.hpp), an inspectable State, update() per
+// sample returning every intermediate quantity, reset().
+#include <Eigen/Core>
+#include <cstdint>
+#include <deque>
+
+#include "core/dr/dead_reckoning_params.hpp"
+#include "core/dr/zero_velocity_detector.hpp"
+#include "core/math/rotation.hpp"
+
+namespace sins::dr {
+
+/// Bits of DeadReckoningOutput::zupt_rules: which rule(s) set the velocity to zero.
+enum ZuptRule : std::uint8_t {
+  kZuptNone = 0,
+  kZuptAccelerationUnchanged = 1u << 0,  ///< a_n unchanged longer than acc_unchanged_duration_s
+  kZuptVelocityUnchanged = 1u << 1,      ///< v_n unchanged longer than vel_unchanged_duration_s
+  kZuptDetector = 1u << 2,               ///< the Skog detector says stationary
+  kZuptAligning = 1u << 3,               ///< still averaging a_n0 (or waiting for it)
+};
+
+/// Verdict on one input sample. Rejected samples leave the state untouched (and are counted).
+enum class InputStatus : std::uint8_t {
+  kOk,
+  kNonFinite,          ///< NaN/Inf in time, attitude, acceleration or rate
+  kNotRotation,        ///< C_nav_body is not orthonormal with det +1 (tolerance 1e-3)
+  kTimeNotIncreasing,  ///< t_s <= previous t_s
+};
+const char* inputStatusText(InputStatus status);
+
+/// "Unchanged" run of a signal: how long it has stayed within +-threshold of the run's mean.
+struct UnchangedRun {
+  double start_t_s = 0.0;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int count = 0;
+
+  /// Adds x at t_s; returns how long (s) the signal has been unchanged.
+  double update(double t_s, const Eigen::Vector3d& x, double threshold);
+};
+
+struct DeadReckoningState {
+  // eq. 14
+  bool aligned = false;                                     ///< a_n0 known
+  Eigen::Vector3d acc_nav0_m_s2 = Eigen::Vector3d::Zero();  ///< a_n0, m/s^2
+  Eigen::Vector3d alignment_sum_m_s2 = Eigen::Vector3d::Zero();
+  int alignment_count = 0;
+  double alignment_start_t_s = 0.0;
+  // integrator
+  bool has_previous = false;  ///< a previous accepted sample exists
+  double t_prev_s = 0.0;
+  Eigen::Vector3d acc_prev_m_s2 = Eigen::Vector3d::Zero();  ///< corrected a_n of the last sample
+  Eigen::Vector3d vel_nav_m_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d pos_nav_m = Eigen::Vector3d::Zero();
+  double distance_m = 0.0;  ///< path length of the position track, m
+  // baseline shift
+  Eigen::Vector3d baseline_nav_m_s2 = Eigen::Vector3d::Zero();
+  /// Zero-velocity samples waiting out baseline_guard_s before they update the baseline.
+  struct PendingBaselineSample {
+    double t_s;
+    double dt_s;
+    Eigen::Vector3d acc_nav_raw_m_s2;
+  };
+  std::deque<PendingBaselineSample> baseline_pending;
+  // rules
+  UnchangedRun acc_run;
+  UnchangedRun vel_run;
+  // counters
+  std::uint64_t samples = 0;           ///< accepted samples
+  std::uint64_t rejected_samples = 0;  ///< bad input (see InputStatus)
+  std::uint64_t gaps = 0;              ///< steps longer than max_step_s (not integrated)
+  std::uint64_t limited_samples = 0;   ///< |a_n| above max_acc_m_s2 (clipped or rejected)
+  std::uint64_t zupt_samples = 0;      ///< samples with the velocity forced to zero
+};
+
+struct DeadReckoningOutput {
+  double t_s = 0.0;
+  InputStatus status = InputStatus::kOk;
+  Eigen::Vector3d acc_nav_raw_m_s2 = Eigen::Vector3d::Zero();   ///< C_b^n a_b - a_n0 (eq. 14)
+  Eigen::Vector3d baseline_nav_m_s2 = Eigen::Vector3d::Zero();  ///< baseline shift estimate
+  /// Acceleration integrated: raw - baseline, vertical constraint and |a| limit applied.
+  Eigen::Vector3d acc_nav_corrected_m_s2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d vel_nav_m_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d pos_nav_m = Eigen::Vector3d::Zero();
+  double distance_m = 0.0;
+  bool zupt = false;                ///< velocity forced to zero at this sample
+  std::uint8_t zupt_rules = 0;      ///< ZuptRule bits
+  bool acc_limited = false;         ///< the |a| rule clipped or rejected this sample
+  bool gap = false;                 ///< step too long; not integrated
+  double acc_unchanged_s = 0.0;     ///< current length of the unchanged-acceleration run, s
+  double vel_unchanged_s = 0.0;     ///< current length of the unchanged-velocity run, s
+  double detector_statistic = 0.0;  ///< Skog T of the current window (NaN until full)
+};
+
+class DeadReckoning {
+ public:
+  explicit DeadReckoning(const DeadReckoningParams& params = {});
+
+  /// One IMU sample: time (s), attitude C_b^n from the AHRS, body specific force (m/s^2) and
+  /// body angular rate (rad/s, used only by the gyro-based detectors).
+  DeadReckoningOutput update(double t_s, const Eigen::Matrix3d& C_nav_body,
+                             const Eigen::Vector3d& acc_body_m_s2,
+                             const Eigen::Vector3d& gyro_body_rad_s = Eigen::Vector3d::Zero());
+  DeadReckoningOutput update(double t_s, const Quat& q_nav_body,
+                             const Eigen::Vector3d& acc_body_m_s2,
+                             const Eigen::Vector3d& gyro_body_rad_s = Eigen::Vector3d::Zero());
+
+  /// Sets a_n0 of eq. 14 explicitly (e.g. from the AHRS alignment), ending any averaging.
+  void setInitialSpecificForce(const Eigen::Vector3d& acc_nav0_m_s2);
+  /// Back to the start: zero velocity, position and distance; a_n0 estimated again (if so set).
+  void reset();
+
+  const DeadReckoningParams& params() const { return params_; }
+  const DeadReckoningState& state() const { return state_; }
+  const ZeroVelocityDetector& detector() const { return detector_; }
+
+ private:
+  InputStatus validate(double t_s, const Eigen::Matrix3d& C, const Eigen::Vector3d& acc,
+                       const Eigen::Vector3d& gyro) const;
+  bool align(double t_s, const Eigen::Vector3d& acc_nav_m_s2);
+  void updateBaseline(double t_s, double dt, bool stationary,
+                      const Eigen::Vector3d& acc_nav_raw_m_s2);
+  Eigen::Vector3d limitAcceleration(const Eigen::Vector3d& acc, bool* limited) const;
+
+  DeadReckoningParams params_;
+  DeadReckoningState state_;
+  ZeroVelocityDetector detector_;
+};
+
+}  // namespace sins::dr

@@ -1,0 +1,120 @@
+#pragma once
+// Parameters of the dead-reckoning filter (article "Dead Reckoning (DR) Using ADIS16470",
+// eq. 14, the kinematics pattern, ZUPT and baseline-shift cancellation), plus the standard
+// zero-velocity detectors of Skog et al. (2010). Every rule is a named field with its unit and the
+// article's value as default. The defaults are the "lab floor" profile (the article's chair).
+#include <cstdint>
+
+#include "core/types/samples.hpp"
+
+namespace sins::dr {
+
+/// Numerical integration of acceleration to velocity and velocity to position.
+enum class Integration : std::uint8_t {
+  /// First order (trapezoidal, the article's "method 2"):
+  /// v_i = v_{i-1} + (a_{i-1} + a_i)/2 * dt, p_i = p_{i-1} + (v_{i-1} + v_i)/2 * dt.
+  /// The article prints v_i = v_{i-1} + a_{i-1} t + (a_i - a_{i-1})/2, dropping dt in the last
+  /// term; this is the dimensionally correct form.
+  kTrapezoidal,
+  /// Zeroth-order hold (the article's "method 1"): v_i = v_{i-1} + a_{i-1} dt,
+  /// p_i = p_{i-1} + v_{i-1} dt. Kept to reproduce the comparison of its Fig. 7.
+  kZeroOrderHold,
+};
+
+/// What to do with a navigation-frame acceleration whose magnitude exceeds max_acc_m_s2.
+enum class AccLimitMode : std::uint8_t {
+  kOff,     ///< no limit
+  kClip,    ///< scale the vector down to max_acc_m_s2 (keeps its direction)
+  kReject,  ///< treat the sample as noise: use zero acceleration for it
+};
+
+/// Where a_n0 of eq. 14 (the specific force subtracted after projection) comes from.
+enum class InitialSpecificForce : std::uint8_t {
+  /// Average C_b^n a_b over the first alignment_duration_s of data (the article: the navigation
+  /// frame is the initial body frame and a_n0 holds gravity and the initial bias together).
+  kEstimateAtStart,
+  /// Earth-referenced AHRS with an ENU navigation frame: a_n0 = (0, 0, +g).
+  kEarthEnu,
+  /// Earth-referenced AHRS with an NED navigation frame: a_n0 = (0, 0, -g).
+  kEarthNed,
+  /// Wait for DeadReckoning::setInitialSpecificForce (e.g. from the AHRS alignment); until then
+  /// samples are consumed without integrating.
+  kExternal,
+};
+
+/// Which zero-velocity decision drives ZUPT.
+enum class ZuptMode : std::uint8_t {
+  kOff,              ///< never reset the velocity (pure integration)
+  kKinematicRules,   ///< the article's rules (acceleration / velocity unchanged too long)
+  kDetector,         ///< a Skog et al. detector on the body-frame IMU data
+  kRulesOrDetector,  ///< either of the two
+};
+
+/// Zero-velocity detectors of I. Skog, P. Handel, J.-O. Nilsson, J. Rantakokko, "Zero-velocity
+/// detection - an algorithm evaluation", IEEE Trans. Biomed. Eng. 57(11), 2010. Each computes a
+/// test statistic T over a window of W body-frame samples; the sample is stationary if T < gamma.
+enum class DetectorType : std::uint8_t {
+  /// MV: T = 1/(sigma_a^2 W) sum ||a_k - mean(a)||^2
+  kAccMovingVariance,
+  /// MAG: T = 1/(sigma_a^2 W) sum (||a_k|| - g)^2
+  kAccMagnitude,
+  /// ARE: T = 1/(sigma_w^2 W) sum ||w_k||^2
+  kAngularRateEnergy,
+  /// GLRT / SHOE: T = 1/W sum [ ||a_k - g mean(a)/||mean(a)|| ||^2 / sigma_a^2
+  ///                           + ||w_k||^2 / sigma_w^2 ]
+  kGlrtShoe,
+};
+
+struct DetectorParams {
+  DetectorType type = DetectorType::kGlrtShoe;
+  int window_samples = 20;          ///< W, samples (100 ms at 200 Hz)
+  double sigma_acc_m_s2 = 0.01;     ///< accelerometer noise std used to normalise T, m/s^2
+  double sigma_gyro_rad_s = 0.002;  ///< gyro noise std used to normalise T, rad/s
+  double threshold = 2.0e3;         ///< gamma, dimensionless; stationary if T < gamma
+  double gravity_m_s2 = kStandardGravity_m_s2;  ///< g in MAG and SHOE, m/s^2
+};
+
+struct DeadReckoningParams {
+  // --- eq. 14: a_n = C_b^n a_b - a_n0 -----------------------------------------------------------
+  InitialSpecificForce initial_specific_force = InitialSpecificForce::kEstimateAtStart;
+  /// Length of the static period at start averaged into a_n0 (kEstimateAtStart), seconds.
+  double alignment_duration_s = 1.0;
+
+  // --- integration ------------------------------------------------------------------------------
+  Integration integration = Integration::kTrapezoidal;
+  /// Steps longer than this (gaps in the stream) are not integrated, seconds.
+  double max_step_s = 0.2;
+
+  // --- kinematics pattern of the article's swivel chair ----------------------------------------
+  /// "No z-axis moving in the navigation frame": force a_z, v_z and p_z to 0 (DR only).
+  bool constrain_vertical = true;
+  /// "The acceleration cannot be larger than +-1 m/s^2" (magnitude of the corrected a_n), m/s^2.
+  double max_acc_m_s2 = 1.0;
+  AccLimitMode acc_limit_mode = AccLimitMode::kClip;
+
+  // --- ZUPT --------------------------------------------------------------------------------------
+  ZuptMode zupt_mode = ZuptMode::kKinematicRules;
+  /// "Acceleration cannot remain unchanged for more than 500 ms if the system is moving":
+  /// if |a_n - mean of the current run| stays below the threshold for longer than the duration,
+  /// the velocity is reset to zero (and held there while it stays so). <= 0 disables the rule.
+  double acc_unchanged_duration_s = 0.5;
+  double acc_unchanged_threshold_m_s2 = 0.05;  ///< "unchanged" band for a_n, m/s^2
+  /// "Velocity cannot stay unchanged for longer than 2 s": if v_n stays within the threshold of
+  /// its run's mean for longer than this, it is reset to zero once (and a new run starts).
+  /// <= 0 disables the rule.
+  double vel_unchanged_duration_s = 2.0;
+  double vel_unchanged_threshold_m_s = 0.01;  ///< "unchanged" band for v_n, m/s
+  DetectorParams detector;
+
+  // --- baseline-shift cancellation ---------------------------------------------------------------
+  /// Estimate the slowly moving offset of a_n during zero-velocity periods and subtract it.
+  bool baseline_cancellation = true;
+  /// Forgetting factor of the baseline estimate per second of zero-velocity data: the weight an
+  /// old estimate keeps after 1 s of stationary samples (per sample: factor^dt). In (0, 1).
+  double baseline_forgetting_per_s = 0.3;
+  /// The last samples of a zero-velocity period may already be motion (every detector lags), so
+  /// samples enter the baseline only once the ZUPT has lasted this much longer, s.
+  double baseline_guard_s = 0.1;
+};
+
+}  // namespace sins::dr
