@@ -18,13 +18,18 @@ const char* inputStatusText(InputStatus status) {
   return "unknown";
 }
 
-double UnchangedRun::update(double t_s, const Eigen::Vector3d& x, double threshold) {
-  if (count > 0 && (x - sum / count).norm() > threshold) {
-    count = 0;
+double UnchangedRun::update(double t_s, const Eigen::Vector3d& x, double threshold,
+                            UnchangedReference reference) {
+  if (count > 0) {
+    const Eigen::Vector3d ref = reference == UnchangedReference::kRunStart ? first : sum / count;
+    if ((x - ref).norm() > threshold) {
+      count = 0;
+    }
   }
   if (count == 0) {
     start_t_s = t_s;
     sum.setZero();
+    first = x;
   }
   sum += x;
   ++count;
@@ -38,6 +43,7 @@ DeadReckoning::DeadReckoning(const DeadReckoningParams& params)
 
 void DeadReckoning::reset() {
   state_ = DeadReckoningState{};
+  state_.baseline = makeBaselineState(params_);
   detector_.reset();
   switch (params_.initial_specific_force) {
     case InitialSpecificForce::kEarthEnu:
@@ -52,8 +58,10 @@ void DeadReckoning::reset() {
   }
 }
 
-void DeadReckoning::setInitialSpecificForce(const Eigen::Vector3d& acc_nav0_m_s2) {
+void DeadReckoning::setInitialSpecificForce(const Eigen::Vector3d& acc_nav0_m_s2,
+                                            const Eigen::Matrix3d& C_ref_nav_body) {
   state_.acc_nav0_m_s2 = acc_nav0_m_s2;
+  state_.baseline.C_ref_nav_body = C_ref_nav_body;
   state_.aligned = true;
 }
 
@@ -74,7 +82,8 @@ InputStatus DeadReckoning::validate(double t_s, const Eigen::Matrix3d& C,
 }
 
 // Averages C_b^n a_b over the static period at start; returns true once a_n0 is known.
-bool DeadReckoning::align(double t_s, const Eigen::Vector3d& acc_nav_m_s2) {
+bool DeadReckoning::align(double t_s, const Eigen::Matrix3d& C_nav_body,
+                          const Eigen::Vector3d& acc_nav_m_s2) {
   if (state_.aligned) {
     return true;
   }
@@ -85,9 +94,13 @@ bool DeadReckoning::align(double t_s, const Eigen::Vector3d& acc_nav_m_s2) {
     state_.alignment_start_t_s = t_s;
   }
   state_.alignment_sum_m_s2 += acc_nav_m_s2;
+  state_.alignment_sum_C += C_nav_body;
   ++state_.alignment_count;
   if (t_s - state_.alignment_start_t_s >= params_.alignment_duration_s) {
-    setInitialSpecificForce(state_.alignment_sum_m_s2 / state_.alignment_count);
+    // The mean attitude is close to a rotation over a static period; the bias model only needs
+    // it to first order.
+    setInitialSpecificForce(state_.alignment_sum_m_s2 / state_.alignment_count,
+                            state_.alignment_sum_C / state_.alignment_count);
   }
   return false;  // this sample belongs to the alignment
 }
@@ -104,19 +117,18 @@ Eigen::Vector3d DeadReckoning::limitAcceleration(const Eigen::Vector3d& acc, boo
   return Eigen::Vector3d::Zero();  // kReject: the sample is noise
 }
 
-void DeadReckoning::updateBaseline(double t_s, double dt, bool stationary,
-                                   const Eigen::Vector3d& acc_nav_raw_m_s2) {
+void DeadReckoning::feedBaseline(double t_s, double dt, bool stationary,
+                                 const Eigen::Matrix3d& C_nav_body,
+                                 const Eigen::Vector3d& acc_nav_raw_m_s2) {
   auto& pending = state_.baseline_pending;
   if (!stationary) {
     pending.clear();  // the tail of the zero-velocity period may have been motion already
     return;
   }
-  pending.push_back({t_s, dt, acc_nav_raw_m_s2});
+  pending.push_back({t_s, dt, C_nav_body, acc_nav_raw_m_s2});
   while (!pending.empty() && pending.front().t_s <= t_s - params_.baseline_guard_s) {
     const auto& old = pending.front();
-    const double keep = std::pow(params_.baseline_forgetting_per_s, old.dt_s);
-    state_.baseline_nav_m_s2 =
-        keep * state_.baseline_nav_m_s2 + (1.0 - keep) * old.acc_nav_raw_m_s2;
+    updateBaseline(state_.baseline, params_, old.dt_s, old.C_nav_body, old.acc_nav_raw_m_s2);
     pending.pop_front();
   }
 }
@@ -148,7 +160,7 @@ DeadReckoningOutput DeadReckoning::update(double t_s, const Eigen::Matrix3d& C_n
   out.detector_statistic = detector_.statistic();
 
   const Eigen::Vector3d acc_nav = C_nav_body * acc_body_m_s2;
-  if (!align(t_s, acc_nav)) {
+  if (!align(t_s, C_nav_body, acc_nav)) {
     s.t_prev_s = t_s;
     s.has_previous = false;  // integration starts with the first aligned sample
     out.zupt = true;
@@ -160,6 +172,7 @@ DeadReckoningOutput DeadReckoning::update(double t_s, const Eigen::Matrix3d& C_n
   out.acc_nav_raw_m_s2 = acc_nav - s.acc_nav0_m_s2;
   Eigen::Vector3d acc = out.acc_nav_raw_m_s2;
   if (params_.baseline_cancellation) {
+    s.baseline_nav_m_s2 = baselineNav(s.baseline, params_, C_nav_body);
     acc -= s.baseline_nav_m_s2;
   }
   if (params_.constrain_vertical) {
@@ -179,7 +192,14 @@ DeadReckoningOutput DeadReckoning::update(double t_s, const Eigen::Matrix3d& C_n
                          params_.zupt_mode == ZuptMode::kRulesOrDetector;
   const bool use_detector =
       params_.zupt_mode == ZuptMode::kDetector || params_.zupt_mode == ZuptMode::kRulesOrDetector;
-  out.acc_unchanged_s = s.acc_run.update(t_s, acc, params_.acc_unchanged_threshold_m_s2);
+  if (!integrate || params_.acc_unchanged_smoothing_s <= 0.0) {
+    s.acc_smoothed_m_s2 = acc;
+  } else {
+    const double alpha = 1.0 - std::exp(-dt / params_.acc_unchanged_smoothing_s);
+    s.acc_smoothed_m_s2 += alpha * (acc - s.acc_smoothed_m_s2);
+  }
+  out.acc_unchanged_s = s.acc_run.update(
+      t_s, s.acc_smoothed_m_s2, params_.acc_unchanged_threshold_m_s2, params_.unchanged_reference);
   std::uint8_t rules = kZuptNone;
   if (use_rules && params_.acc_unchanged_duration_s > 0.0 &&
       out.acc_unchanged_s > params_.acc_unchanged_duration_s) {
@@ -205,7 +225,8 @@ DeadReckoningOutput DeadReckoning::update(double t_s, const Eigen::Matrix3d& C_n
   if (rules != kZuptNone) {
     s.vel_run = UnchangedRun{};
   }
-  out.vel_unchanged_s = s.vel_run.update(t_s, vel, params_.vel_unchanged_threshold_m_s);
+  out.vel_unchanged_s =
+      s.vel_run.update(t_s, vel, params_.vel_unchanged_threshold_m_s, params_.unchanged_reference);
   if (rules == kZuptNone && use_rules && params_.vel_unchanged_duration_s > 0.0 &&
       out.vel_unchanged_s > params_.vel_unchanged_duration_s) {
     rules |= kZuptVelocityUnchanged;
@@ -233,7 +254,8 @@ DeadReckoningOutput DeadReckoning::update(double t_s, const Eigen::Matrix3d& C_n
   // Baseline shift: while the velocity is known to be zero, the true acceleration is zero too,
   // so the raw a_n is the baseline. Exponential forgetting, rate-independent.
   if (params_.baseline_cancellation) {
-    updateBaseline(t_s, dt, out.zupt && integrate, out.acc_nav_raw_m_s2);
+    predictBaseline(s.baseline, params_, dt);
+    feedBaseline(t_s, dt, out.zupt && integrate, C_nav_body, out.acc_nav_raw_m_s2);
   }
 
   s.vel_nav_m_s = vel;

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <deque>
 
+#include "core/dr/baseline_estimator.hpp"
 #include "core/dr/dead_reckoning_params.hpp"
 #include "core/dr/zero_velocity_detector.hpp"
 #include "core/math/rotation.hpp"
@@ -34,14 +35,17 @@ enum class InputStatus : std::uint8_t {
 };
 const char* inputStatusText(InputStatus status);
 
-/// "Unchanged" run of a signal: how long it has stayed within +-threshold of the run's mean.
+/// "Unchanged" run of a signal: how long it has stayed within +-threshold of its reference (the
+/// run's first value or the run's mean, see UnchangedReference).
 struct UnchangedRun {
   double start_t_s = 0.0;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();
   int count = 0;
 
   /// Adds x at t_s; returns how long (s) the signal has been unchanged.
-  double update(double t_s, const Eigen::Vector3d& x, double threshold);
+  double update(double t_s, const Eigen::Vector3d& x, double threshold,
+                UnchangedReference reference);
 };
 
 struct DeadReckoningState {
@@ -58,16 +62,20 @@ struct DeadReckoningState {
   Eigen::Vector3d vel_nav_m_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d pos_nav_m = Eigen::Vector3d::Zero();
   double distance_m = 0.0;  ///< path length of the position track, m
+  Eigen::Matrix3d alignment_sum_C = Eigen::Matrix3d::Zero();  ///< sum of C_b^n while aligning
   // baseline shift
-  Eigen::Vector3d baseline_nav_m_s2 = Eigen::Vector3d::Zero();
+  BaselineState baseline;
+  Eigen::Vector3d baseline_nav_m_s2 = Eigen::Vector3d::Zero();  ///< at the last attitude
   /// Zero-velocity samples waiting out baseline_guard_s before they update the baseline.
   struct PendingBaselineSample {
     double t_s;
     double dt_s;
+    Eigen::Matrix3d C_nav_body;
     Eigen::Vector3d acc_nav_raw_m_s2;
   };
   std::deque<PendingBaselineSample> baseline_pending;
   // rules
+  Eigen::Vector3d acc_smoothed_m_s2 = Eigen::Vector3d::Zero();  ///< low-passed a_n for the rule
   UnchangedRun acc_run;
   UnchangedRun vel_run;
   // counters
@@ -111,7 +119,10 @@ class DeadReckoning {
                              const Eigen::Vector3d& gyro_body_rad_s = Eigen::Vector3d::Zero());
 
   /// Sets a_n0 of eq. 14 explicitly (e.g. from the AHRS alignment), ending any averaging.
-  void setInitialSpecificForce(const Eigen::Vector3d& acc_nav0_m_s2);
+  /// If a_n0 was measured (so it holds the accelerometer bias), pass the attitude it was measured
+  /// at; zero means a_n0 is pure gravity (Earth frames). Only BaselineModel::kBodyBias uses it.
+  void setInitialSpecificForce(const Eigen::Vector3d& acc_nav0_m_s2,
+                               const Eigen::Matrix3d& C_ref_nav_body = Eigen::Matrix3d::Zero());
   /// Back to the start: zero velocity, position and distance; a_n0 estimated again (if so set).
   void reset();
 
@@ -122,9 +133,9 @@ class DeadReckoning {
  private:
   InputStatus validate(double t_s, const Eigen::Matrix3d& C, const Eigen::Vector3d& acc,
                        const Eigen::Vector3d& gyro) const;
-  bool align(double t_s, const Eigen::Vector3d& acc_nav_m_s2);
-  void updateBaseline(double t_s, double dt, bool stationary,
-                      const Eigen::Vector3d& acc_nav_raw_m_s2);
+  bool align(double t_s, const Eigen::Matrix3d& C_nav_body, const Eigen::Vector3d& acc_nav_m_s2);
+  void feedBaseline(double t_s, double dt, bool stationary, const Eigen::Matrix3d& C_nav_body,
+                    const Eigen::Vector3d& acc_nav_raw_m_s2);
   Eigen::Vector3d limitAcceleration(const Eigen::Vector3d& acc, bool* limited) const;
 
   DeadReckoningParams params_;

@@ -42,6 +42,24 @@ enum class InitialSpecificForce : std::uint8_t {
   kExternal,
 };
 
+/// How the baseline shift of a_n is modelled.
+enum class BaselineModel : std::uint8_t {
+  /// The article: one slowly moving offset of a_n, an exponentially forgotten average of a_n
+  /// over zero-velocity periods (baseline_forgetting_per_s).
+  kNavOffset,
+  /// A body-frame accelerometer bias b plus a nav-frame offset d (attitude error x g), estimated
+  /// by a small Kalman filter from zero-velocity periods: a_n = (C_b^n - C_ref) b + d, where
+  /// C_ref is the attitude while a_n0 was averaged (0 if a_n0 is pure gravity). Unlike a plain
+  /// offset it follows the chair's turns at once, since the bias turns with the body.
+  kBodyBias,
+};
+
+/// What "unchanged" is measured against in the kinematic rules.
+enum class UnchangedReference : std::uint8_t {
+  kRunStart,  ///< the value when the run began: a slow drift ends the run after 1 threshold
+  kRunMean,   ///< the run's mean so far: tolerates twice the drift (the mean follows it)
+};
+
 /// Which zero-velocity decision drives ZUPT.
 enum class ZuptMode : std::uint8_t {
   kOff,              ///< never reset the velocity (pure integration)
@@ -98,7 +116,12 @@ struct DeadReckoningParams {
   /// if |a_n - mean of the current run| stays below the threshold for longer than the duration,
   /// the velocity is reset to zero (and held there while it stays so). <= 0 disables the rule.
   double acc_unchanged_duration_s = 0.5;
-  double acc_unchanged_threshold_m_s2 = 0.05;  ///< "unchanged" band for a_n, m/s^2
+  double acc_unchanged_threshold_m_s2 = 0.02;  ///< "unchanged" band for a_n, m/s^2
+  /// Time constant of a first-order low-pass on a_n before the "unchanged" test, s (0: raw a_n).
+  /// Not in the article: sample noise (ADIS16470 ~0.014 m/s^2 at 200 Hz) would otherwise break
+  /// every run; 50 ms cuts it 5x for 50 ms more ZUPT latency.
+  double acc_unchanged_smoothing_s = 0.05;
+  UnchangedReference unchanged_reference = UnchangedReference::kRunStart;
   /// "Velocity cannot stay unchanged for longer than 2 s": if v_n stays within the threshold of
   /// its run's mean for longer than this, it is reset to zero once (and a new run starts).
   /// <= 0 disables the rule.
@@ -112,6 +135,15 @@ struct DeadReckoningParams {
   /// Forgetting factor of the baseline estimate per second of zero-velocity data: the weight an
   /// old estimate keeps after 1 s of stationary samples (per sample: factor^dt). In (0, 1).
   double baseline_forgetting_per_s = 0.3;
+  BaselineModel baseline_model = BaselineModel::kNavOffset;
+  /// kBodyBias: initial 1-sigma of the body bias and of the nav offset, m/s^2.
+  double baseline_initial_sigma_m_s2 = 0.1;
+  /// kBodyBias: random walk of the body bias (bias instability), m/s^2/sqrt(s).
+  double baseline_bias_random_walk_m_s2_rt_s = 1e-4;
+  /// kBodyBias: random walk of the nav offset (attitude error drift), m/s^2/sqrt(s).
+  double baseline_offset_random_walk_m_s2_rt_s = 2e-3;
+  /// kBodyBias: white noise of one a_n sample at rest, m/s^2 (ADIS16470: 100 ug/rtHz at 200 Hz).
+  double baseline_sample_noise_m_s2 = 0.014;
   /// The last samples of a zero-velocity period may already be motion (every detector lags), so
   /// samples enter the baseline only once the ZUPT has lasted this much longer, s.
   double baseline_guard_s = 0.1;

@@ -136,6 +136,14 @@ constexpr EnumName<ZuptMode> kZuptNames[] = {
     {ZuptMode::kDetector, "detector"},
     {ZuptMode::kRulesOrDetector, "rules_or_detector"},
 };
+constexpr EnumName<BaselineModel> kBaselineNames[] = {
+    {BaselineModel::kNavOffset, "nav_offset"},
+    {BaselineModel::kBodyBias, "body_bias"},
+};
+constexpr EnumName<UnchangedReference> kReferenceNames[] = {
+    {UnchangedReference::kRunStart, "run_start"},
+    {UnchangedReference::kRunMean, "run_mean"},
+};
 constexpr EnumName<DetectorType> kDetectorNames[] = {
     {DetectorType::kAccMovingVariance, "acc_moving_variance"},
     {DetectorType::kAccMagnitude, "acc_magnitude"},

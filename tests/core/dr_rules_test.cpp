@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <random>
 
 #include "core/dr/dead_reckoning.hpp"
 
@@ -142,6 +143,7 @@ DeadReckoningParams accRuleParams() {
   p.zupt_mode = ZuptMode::kKinematicRules;
   p.acc_unchanged_duration_s = 0.5;
   p.acc_unchanged_threshold_m_s2 = 0.05;
+  p.acc_unchanged_smoothing_s = 0.0;  // the article's rule on raw a_n
   p.vel_unchanged_duration_s = 0.0;
   return p;
 }
@@ -186,6 +188,50 @@ TEST(DrZuptRules, ThresholdDefinesUnchanged) {
   for (const auto& o : run(narrow, 0.0, 1.0, wave)) {
     ASSERT_FALSE(o.zupt);
   }
+}
+
+TEST(DrZuptRules, SmoothingKeepsTheRuleWorkingInSensorNoise) {
+  // ADIS16470-like white noise (0.014 m/s^2 per axis and sample at 200 Hz) at rest for 3 s: on raw
+  // a_n a 0.02 m/s^2 band breaks every few samples (never 500 ms unchanged), the 50 ms low-pass
+  // brings the noise to ~0.003 m/s^2 and the rule holds v = 0 after ~0.5 s.
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.014);
+  std::vector<Eigen::Vector3d> samples(600);
+  for (auto& n : samples) {
+    n = Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+  }
+  const auto zupt_fraction = [&](double smoothing_s) {
+    auto p = accRuleParams();
+    p.acc_unchanged_threshold_m_s2 = 0.02;
+    p.acc_unchanged_smoothing_s = smoothing_s;
+    DeadReckoning dr(p);
+    int i = 0;
+    int zupts = 0;
+    for (const auto& o : run(dr, 0.0, 3.0, [&](double) { return samples[i++]; })) {
+      zupts += o.zupt ? 1 : 0;
+    }
+    return zupts / 600.0;
+  };
+  EXPECT_EQ(zupt_fraction(0.0), 0.0);
+  EXPECT_GT(zupt_fraction(0.05), 0.75);
+}
+
+TEST(DrZuptRules, RunMeanReferenceToleratesTwiceTheDrift) {
+  // a drifts at 0.05 m/s^2 per s: against the run start a 0.02 band lasts 0.4 s (< 500 ms, no
+  // ZUPT); against the run mean (which follows at half the slope) it lasts 0.8 s (ZUPT).
+  const auto fired = [](UnchangedReference reference) {
+    auto p = accRuleParams();
+    p.acc_unchanged_threshold_m_s2 = 0.02;
+    p.unchanged_reference = reference;
+    DeadReckoning dr(p);
+    bool any = false;
+    for (const auto& o : run(dr, 0.0, 3.0, [](double t) { return ax(0.05 * t); })) {
+      any = any || o.zupt;
+    }
+    return any;
+  };
+  EXPECT_FALSE(fired(UnchangedReference::kRunStart));
+  EXPECT_TRUE(fired(UnchangedReference::kRunMean));
 }
 
 DeadReckoningParams velRuleParams(double duration_s) {
@@ -243,6 +289,10 @@ TEST(DrBaseline, BaselineConvergesDuringZuptAndIsSubtracted) {
   };
   auto p = bareParams();
   p.zupt_mode = ZuptMode::kKinematicRules;
+  p.acc_unchanged_threshold_m_s2 = 0.05;
+  p.acc_unchanged_smoothing_s = 0.0;
+  // Against the run's mean: the run that began before the baseline converged follows it down.
+  p.unchanged_reference = UnchangedReference::kRunMean;
   p.constrain_vertical = true;
   p.baseline_cancellation = true;
   p.baseline_forgetting_per_s = 0.3;
