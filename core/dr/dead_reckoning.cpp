@@ -63,6 +63,10 @@ void DeadReckoning::setInitialSpecificForce(const Eigen::Vector3d& acc_nav0_m_s2
   state_.acc_nav0_m_s2 = acc_nav0_m_s2;
   state_.baseline.C_ref_nav_body = C_ref_nav_body;
   state_.aligned = true;
+  if (params_.detector.gravity_m_s2 <= 0.0) {
+    // Earth frames give exactly g; a measured a_n0 gives what this accelerometer reads for it.
+    detector_.setGravity(acc_nav0_m_s2.norm());
+  }
 }
 
 InputStatus DeadReckoning::validate(double t_s, const Eigen::Matrix3d& C,
@@ -83,7 +87,8 @@ InputStatus DeadReckoning::validate(double t_s, const Eigen::Matrix3d& C,
 
 // Averages C_b^n a_b over the static period at start; returns true once a_n0 is known.
 bool DeadReckoning::align(double t_s, const Eigen::Matrix3d& C_nav_body,
-                          const Eigen::Vector3d& acc_nav_m_s2) {
+                          const Eigen::Vector3d& acc_nav_m_s2,
+                          const Eigen::Vector3d& gyro_body_rad_s) {
   if (state_.aligned) {
     return true;
   }
@@ -95,8 +100,12 @@ bool DeadReckoning::align(double t_s, const Eigen::Matrix3d& C_nav_body,
   }
   state_.alignment_sum_m_s2 += acc_nav_m_s2;
   state_.alignment_sum_C += C_nav_body;
+  state_.alignment_sum_gyro_rad_s += gyro_body_rad_s;
   ++state_.alignment_count;
   if (t_s - state_.alignment_start_t_s >= params_.alignment_duration_s) {
+    if (params_.detector.remove_gyro_bias) {
+      detector_.setGyroBias(state_.alignment_sum_gyro_rad_s / state_.alignment_count);
+    }
     // The mean attitude is close to a rotation over a static period; the bias model only needs
     // it to first order.
     setInitialSpecificForce(state_.alignment_sum_m_s2 / state_.alignment_count,
@@ -160,7 +169,7 @@ DeadReckoningOutput DeadReckoning::update(double t_s, const Eigen::Matrix3d& C_n
   out.detector_statistic = detector_.statistic();
 
   const Eigen::Vector3d acc_nav = C_nav_body * acc_body_m_s2;
-  if (!align(t_s, C_nav_body, acc_nav)) {
+  if (!align(t_s, C_nav_body, acc_nav, gyro_body_rad_s)) {
     s.t_prev_s = t_s;
     s.has_previous = false;  // integration starts with the first aligned sample
     out.zupt = true;

@@ -63,6 +63,7 @@ struct DeadReckoningState {
   Eigen::Vector3d pos_nav_m = Eigen::Vector3d::Zero();
   double distance_m = 0.0;  ///< path length of the position track, m
   Eigen::Matrix3d alignment_sum_C = Eigen::Matrix3d::Zero();  ///< sum of C_b^n while aligning
+  Eigen::Vector3d alignment_sum_gyro_rad_s = Eigen::Vector3d::Zero();  ///< for the detectors
   // baseline shift
   BaselineState baseline;
   Eigen::Vector3d baseline_nav_m_s2 = Eigen::Vector3d::Zero();  ///< at the last attitude
@@ -133,7 +134,8 @@ class DeadReckoning {
  private:
   InputStatus validate(double t_s, const Eigen::Matrix3d& C, const Eigen::Vector3d& acc,
                        const Eigen::Vector3d& gyro) const;
-  bool align(double t_s, const Eigen::Matrix3d& C_nav_body, const Eigen::Vector3d& acc_nav_m_s2);
+  bool align(double t_s, const Eigen::Matrix3d& C_nav_body, const Eigen::Vector3d& acc_nav_m_s2,
+             const Eigen::Vector3d& gyro_body_rad_s);
   void feedBaseline(double t_s, double dt, bool stationary, const Eigen::Matrix3d& C_nav_body,
                     const Eigen::Vector3d& acc_nav_raw_m_s2);
   Eigen::Vector3d limitAcceleration(const Eigen::Vector3d& acc, bool* limited) const;

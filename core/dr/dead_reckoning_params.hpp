@@ -89,7 +89,11 @@ struct DetectorParams {
   double sigma_acc_m_s2 = 0.01;     ///< accelerometer noise std used to normalise T, m/s^2
   double sigma_gyro_rad_s = 0.002;  ///< gyro noise std used to normalise T, rad/s
   double threshold = 2.0e3;         ///< gamma, dimensionless; stationary if T < gamma
-  double gravity_m_s2 = kStandardGravity_m_s2;  ///< g in MAG and SHOE, m/s^2
+  /// g in MAG and SHOE, m/s^2; <= 0: |a_n0|, the specific force measured while aligning, which
+  /// carries the accelerometer's bias and scale error (a 3 mg bias alone is T = 4.6 at 0.014).
+  double gravity_m_s2 = 0.0;
+  /// Subtract the mean gyro rate of the alignment period (turn-on bias) before ARE and SHOE.
+  bool remove_gyro_bias = true;
 };
 
 struct DeadReckoningParams {

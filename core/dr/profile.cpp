@@ -342,11 +342,14 @@ std::string saveProfileFile(const std::string& path, const DeadReckoningProfile&
 std::vector<DeadReckoningProfile> builtinProfiles() {
   std::vector<DeadReckoningProfile> list;
 
+  // Lab floor: the article's rules and values; the body-bias baseline (which follows the turns)
+  // instead of its plain offset: 0.2-0.6 % instead of ~1 % of distance on the simulated chair.
   DeadReckoningProfile lab{"lab floor",
                            "the article's swivel chair on a hard laboratory floor: its rules "
                            "(500 ms / 2 s, |a| <= 1 m/s^2, no vertical motion) and baseline "
-                           "cancellation",
+                           "cancellation with a body-frame bias model",
                            {}};
+  lab.params.baseline_model = BaselineModel::kBodyBias;
   list.push_back(lab);
 
   // Carpet: the chair stops sooner and rolls with more vibration, so "unchanged" needs a wider
@@ -355,23 +358,29 @@ std::vector<DeadReckoningProfile> builtinProfiles() {
                               "swivel chair on carpet: wider 'unchanged' bands, shorter ZUPT "
                               "delay, rules or moving-variance detector",
                               {}};
-  carpet.params.acc_unchanged_threshold_m_s2 = 0.08;
+  carpet.params.baseline_model = BaselineModel::kBodyBias;
+  carpet.params.acc_unchanged_threshold_m_s2 = 0.04;
   carpet.params.acc_unchanged_duration_s = 0.4;
   carpet.params.vel_unchanged_threshold_m_s = 0.02;
   carpet.params.zupt_mode = ZuptMode::kRulesOrDetector;
   carpet.params.detector.type = DetectorType::kAccMovingVariance;
-  carpet.params.detector.window_samples = 40;
+  carpet.params.detector.window_samples = 200;
+  carpet.params.detector.sigma_acc_m_s2 = 0.014;
+  carpet.params.detector.threshold = 3.0;
   list.push_back(carpet);
 
   // Cart: a cart can roll at constant speed for long, so the "unchanged" rules would stop it;
   // rely on a detector (rolling vibration and turning show up in accel and gyro).
   DeadReckoningProfile cart{"cart",
                             "wheeled cart rolling at steady speed: kinematic rules off, "
-                            "GLRT/SHOE detector, |a| <= 2 m/s^2",
+                            "1 s moving-variance detector, |a| <= 2 m/s^2",
                             {}};
   cart.params.zupt_mode = ZuptMode::kDetector;
-  cart.params.detector.type = DetectorType::kGlrtShoe;
-  cart.params.detector.window_samples = 40;
+  cart.params.baseline_model = BaselineModel::kBodyBias;
+  cart.params.detector.type = DetectorType::kAccMovingVariance;
+  cart.params.detector.window_samples = 200;
+  cart.params.detector.sigma_acc_m_s2 = 0.014;
+  cart.params.detector.threshold = 3.0;
   cart.params.max_acc_m_s2 = 2.0;
   list.push_back(cart);
 

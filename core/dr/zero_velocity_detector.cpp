@@ -10,18 +10,21 @@ ZeroVelocityDetector::ZeroVelocityDetector(const DetectorParams& params)
       window_(std::max(1, params.window_samples)),
       acc_(static_cast<std::size_t>(window_), Eigen::Vector3d::Zero()),
       gyro_(static_cast<std::size_t>(window_), Eigen::Vector3d::Zero()),
-      statistic_(std::numeric_limits<double>::quiet_NaN()) {}
+      statistic_(std::numeric_limits<double>::quiet_NaN()),
+      gravity_m_s2_(params.gravity_m_s2 > 0.0 ? params.gravity_m_s2 : kStandardGravity_m_s2) {}
 
 void ZeroVelocityDetector::reset() {
   next_ = 0;
   count_ = 0;
   statistic_ = std::numeric_limits<double>::quiet_NaN();
+  gravity_m_s2_ = params_.gravity_m_s2 > 0.0 ? params_.gravity_m_s2 : kStandardGravity_m_s2;
+  gyro_bias_rad_s_.setZero();
 }
 
 bool ZeroVelocityDetector::update(const Eigen::Vector3d& acc_body_m_s2,
                                   const Eigen::Vector3d& gyro_body_rad_s) {
   acc_[static_cast<std::size_t>(next_)] = acc_body_m_s2;
-  gyro_[static_cast<std::size_t>(next_)] = gyro_body_rad_s;
+  gyro_[static_cast<std::size_t>(next_)] = gyro_body_rad_s - gyro_bias_rad_s_;
   next_ = (next_ + 1) % window_;
   count_ = std::min(count_ + 1, window_);
   if (!windowFull()) {
@@ -36,7 +39,7 @@ double ZeroVelocityDetector::computeStatistic() const {
   // has no cancellation error.
   const double inv_var_a = 1.0 / (params_.sigma_acc_m_s2 * params_.sigma_acc_m_s2);
   const double inv_var_w = 1.0 / (params_.sigma_gyro_rad_s * params_.sigma_gyro_rad_s);
-  const double g = params_.gravity_m_s2;
+  const double g = gravity_m_s2_;
   Eigen::Vector3d mean_acc = Eigen::Vector3d::Zero();
   for (const auto& a : acc_) {
     mean_acc += a;

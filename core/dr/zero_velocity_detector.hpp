@@ -15,6 +15,10 @@ class ZeroVelocityDetector {
   /// Adds one sample; returns true if the window is full and the statistic is below threshold.
   bool update(const Eigen::Vector3d& acc_body_m_s2, const Eigen::Vector3d& gyro_body_rad_s);
   void reset();
+  /// g used by MAG and SHOE from now on, m/s^2 (the DR sets |a_n0| when params say <= 0).
+  void setGravity(double gravity_m_s2) { gravity_m_s2_ = gravity_m_s2; }
+  /// Gyro bias subtracted before ARE and SHOE, rad/s.
+  void setGyroBias(const Eigen::Vector3d& bias_rad_s) { gyro_bias_rad_s_ = bias_rad_s; }
 
   /// Test statistic T of the last full window (NaN until the window is full).
   double statistic() const { return statistic_; }
@@ -31,6 +35,8 @@ class ZeroVelocityDetector {
   int next_ = 0;
   int count_ = 0;
   double statistic_;
+  double gravity_m_s2_;
+  Eigen::Vector3d gyro_bias_rad_s_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace sins::dr
