@@ -26,10 +26,14 @@ struct TrackError {
 
 /// Optional attitude error growing at a constant rate (rotation vector, rad/s, in the nav frame)
 /// applied to the truth attitude, as a drifting AHRS would.
+/// earth_frame: navigate in the world ENU frame itself (Earth-referenced AHRS, a_n0 = (0,0,g)).
 TrackError runOnTruth(const sim::Recording& rec, const DeadReckoningParams& params,
-                      const Eigen::Vector3d& attitude_drift_rad_s = Eigen::Vector3d::Zero()) {
+                      const Eigen::Vector3d& attitude_drift_rad_s = Eigen::Vector3d::Zero(),
+                      bool earth_frame = false) {
   DeadReckoning dr(params);
-  const Eigen::Matrix3d C_body0_world = dcmFromQuat(rec.truth.front().q_world_body).transpose();
+  const Eigen::Matrix3d C_body0_world =
+      earth_frame ? Eigen::Matrix3d::Identity()
+                  : Eigen::Matrix3d(dcmFromQuat(rec.truth.front().q_world_body).transpose());
   const Eigen::Vector3d pos0_world = rec.truth.front().pos_world_m;
   TrackError e;
   Eigen::Vector3d truth_prev = Eigen::Vector3d::Zero();
@@ -62,7 +66,7 @@ sim::Recording chairCircle(bool noisy, std::uint64_t seed) {
 }
 
 void print(const std::string& name, const TrackError& e) {
-  std::printf("  %-44s final %7.3f m %7.2f %%   max %7.3f m %7.2f %%   ZUPT %4.1f %%\n",
+  std::printf("  %-46s final %8.4f m %7.2f %%   max %8.4f m %7.2f %%   ZUPT %4.1f %%\n",
               name.c_str(), e.final_m, e.finalPercent(), e.max_m, e.maxPercent(),
               100.0 * e.zupt_fraction);
 }
@@ -86,9 +90,19 @@ TEST(DrChairCircle, NoiselessTrackWithin1cmOfTruth) {
               e_pure.distance_m);
   print("integration only", e_pure);
   print("rules (band 0.005 m/s^2, raw a_n) + baseline", e_rules);
+  auto zoh = pure;
+  zoh.integration = Integration::kZeroOrderHold;
+  const auto e_zoh = runOnTruth(rec, zoh);
+  print("integration only, zeroth-order hold", e_zoh);
+  auto earth = rules;
+  earth.initial_specific_force = InitialSpecificForce::kEarthEnu;
+  const auto e_earth = runOnTruth(rec, earth, Eigen::Vector3d::Zero(), true);
+  print("Earth frame (ENU, a_n0 = g), rules + baseline", e_earth);
   EXPECT_NEAR(e_pure.distance_m, 12.42, 0.01);  // 12 chords of 2 * 2 m * sin(15 deg)
   EXPECT_LT(e_pure.max_m, 0.01);
   EXPECT_LT(e_rules.max_m, 0.01);
+  EXPECT_LT(e_earth.max_m, 0.01);
+  EXPECT_GT(e_zoh.max_m, 10.0 * e_pure.max_m);  // the article's Fig. 7 point
 }
 
 struct Variant {
