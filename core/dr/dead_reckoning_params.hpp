@@ -2,7 +2,8 @@
 // Parameters of the dead-reckoning filter (article "Dead Reckoning (DR) Using ADIS16470",
 // eq. 14, the kinematics pattern, ZUPT and baseline-shift cancellation), plus the standard
 // zero-velocity detectors of Skog et al. (2010). Every rule is a named field with its unit and the
-// article's value as default. The defaults are the "lab floor" profile (the article's chair).
+// article's value as default: the defaults are the article's method (its plain nav-frame baseline
+// offset); the "lab floor" profile (profile.hpp) adds the body-bias baseline model.
 #include <cstdint>
 
 #include "core/types/samples.hpp"
