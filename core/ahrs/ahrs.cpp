@@ -1,0 +1,420 @@
+#include "core/ahrs/ahrs.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "core/ahrs/vector_attitude.hpp"
+
+namespace sins::ahrs {
+
+const char* toString(AhrsMode mode) {
+  switch (mode) {
+    case AhrsMode::kSeed:
+      return "seed";
+    case AhrsMode::kMekf:
+      return "mekf";
+  }
+  return "?";
+}
+
+const char* toString(NavFrame frame) {
+  switch (frame) {
+    case NavFrame::kInitialBody:
+      return "initial";
+    case NavFrame::kEnu:
+      return "enu";
+    case NavFrame::kNed:
+      return "ned";
+  }
+  return "?";
+}
+
+const char* toString(GateDecision d) {
+  switch (d) {
+    case GateDecision::kUsed:
+      return "used";
+    case GateDecision::kNoSample:
+      return "no new sample";
+    case GateDecision::kNotAligned:
+      return "not aligned";
+    case GateDecision::kDisabled:
+      return "disabled";
+    case GateDecision::kRejectedNorm:
+      return "rejected: norm out of tolerance";
+    case GateDecision::kRejectedDip:
+      return "rejected: dip angle out of tolerance";
+    case GateDecision::kHoldOff:
+      return "rejected: hold-off after a disturbance";
+    case GateDecision::kRejectedBadInput:
+      return "rejected: NaN/Inf or zero vector";
+    case GateDecision::kStale:
+      return "rejected: sample too old";
+  }
+  return "?";
+}
+
+namespace {
+
+bool finite3(const Eigen::Vector3d& v) {
+  return v.allFinite();
+}
+
+double angleBetweenVectors(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+}  // namespace
+
+Ahrs::Ahrs(const AhrsParams& params) : params_(params) {
+  reset();
+}
+
+void Ahrs::reset() {
+  state_ = AhrsState{};
+  state_.last_output.mode = params_.mode;
+  state_.last_output.frame = params_.frame;
+}
+
+bool Ahrs::updateMag(const MagSample& mag) {
+  ++state_.counters.mag_samples;
+  if (!std::isfinite(mag.t_s) || !finite3(mag.mag_sensor_uT) || mag.mag_sensor_uT.norm() <= 0.0) {
+    ++state_.counters.mag_bad_input;
+    return false;
+  }
+  if (!params_.use_magnetometer)
+    return true;
+  if (!state_.aligned) {
+    if (state_.window.started)
+      state_.window.addMag(mag.mag_sensor_uT);
+    return true;
+  }
+  if (state_.mag_pending)
+    ++state_.counters.mag_stale;  // replaced before any IMU step could use it
+  state_.mag_pending = true;
+  state_.pending_mag = mag;
+  return true;
+}
+
+void Ahrs::updateRestDetector(const ImuSample& imu, double dt_s) {
+  AhrsState& s = state_;
+  const Eigen::Vector3d bias =
+      params_.mode == AhrsMode::kMekf ? s.mekf.bias_rad_s : s.seed_gyro_bias_rad_s;
+  const Eigen::Vector3d gyro = imu.gyro_body_rad_s - (s.aligned ? bias : Eigen::Vector3d::Zero());
+  if (!s.rest_lp_init) {
+    s.rest_lp_init = true;
+    s.rest_gyro_lp = gyro;
+    s.rest_acc_lp = imu.acc_body_m_s2;
+  } else {
+    const double alpha = dt_s / (params_.rest_filter_tau_s + dt_s);
+    s.rest_gyro_lp += alpha * (gyro - s.rest_gyro_lp);
+    s.rest_acc_lp += alpha * (imu.acc_body_m_s2 - s.rest_acc_lp);
+  }
+  const bool candidate =
+      s.rest_gyro_lp.norm() < params_.rest_gyro_threshold_rad_s &&
+      gyro.norm() < 2.0 * params_.rest_gyro_threshold_rad_s &&
+      (imu.acc_body_m_s2 - s.rest_acc_lp).norm() < params_.rest_acc_threshold_m_s2;
+  if (candidate && !s.rest_candidate)
+    s.rest_since_s = imu.t_s;
+  s.rest_candidate = candidate;
+  s.at_rest = candidate && imu.t_s - s.rest_since_s >= params_.rest_min_duration_s;
+  if (s.at_rest)
+    ++s.counters.rest_samples;
+}
+
+void Ahrs::tryAlign(const ImuSample& imu) {
+  AhrsState& s = state_;
+  s.window.addImu(imu.t_s, imu.gyro_body_rad_s, imu.acc_body_m_s2);
+  const bool timed_out = imu.t_s - s.t_first_imu_s >= params_.alignment_timeout_s;
+  if (s.window.duration_s() < params_.alignment_duration_s && !timed_out)
+    return;
+  const bool mag_ok = !params_.use_magnetometer || s.window.n_mag > 0;
+  if (s.window.isStatic(params_) && mag_ok) {
+    align(true);
+  } else if (timed_out) {
+    align(false);
+  } else if (!s.window.isStatic(params_)) {
+    s.window.reset();  // moved: start a new window
+  }
+  // static but still waiting for a magnetometer sample: keep accumulating
+}
+
+void Ahrs::align(bool at_rest) {
+  AhrsState& s = state_;
+  const AlignmentWindow& w = s.window;
+  s.aligned = true;
+  s.aligned_at_rest = at_rest;
+  s.mag_available = params_.use_magnetometer && w.n_mag > 0;
+  const Eigen::Vector3d up_body = w.meanAcc().normalized();
+  s.gravity_ref_m_s2 = w.meanAcc().norm();
+  s.gyro_ac_rms_rad_s = w.gyroAcRms();
+  s.acc_ac_rms_m_s2 = w.accAcRms();
+  const Eigen::Vector3d bias = at_rest ? w.meanGyro() : Eigen::Vector3d::Zero();
+  Eigen::Vector3d mag_body = Eigen::Vector3d::UnitY();
+  if (s.mag_available) {
+    mag_body = w.meanMag().normalized();
+    s.mag_ref_norm_uT = w.meanMag().norm();
+    s.dip_ref_rad = angleBetweenVectors(up_body, mag_body);
+  }
+
+  Quat q0 = Quat::Identity();
+  if (params_.frame == NavFrame::kInitialBody) {
+    s.up_nav = up_body;
+    s.mag_ref_nav = mag_body;
+  } else {
+    const bool enu = params_.frame == NavFrame::kEnu;
+    const double d = params_.declination_rad;
+    s.up_nav = enu ? Eigen::Vector3d(0, 0, 1) : Eigen::Vector3d(0, 0, -1);
+    // Magnetic north is rotated by the declination (east positive) from true north.
+    const Eigen::Vector3d north_mag = enu ? Eigen::Vector3d(std::sin(d), std::cos(d), 0)
+                                          : Eigen::Vector3d(std::cos(d), std::sin(d), 0);
+    const double v = std::cos(s.dip_ref_rad);  // up component of the unit field
+    s.mag_ref_nav = std::sqrt(std::max(0.0, 1.0 - v * v)) * north_mag + v * s.up_nav;
+    if (s.mag_available) {
+      const std::array<VectorObservation, 2> obs{VectorObservation{s.up_nav, up_body, 1.0},
+                                                 VectorObservation{s.mag_ref_nav, mag_body, 1.0}};
+      q0 = solveWahbaSvd(obs);
+    } else {
+      q0 = Quat::FromTwoVectors(up_body, s.up_nav);  // yaw 0 by the minimal rotation
+    }
+  }
+
+  // Seed: x = [0 q0], R0 = Q0 from the AC RMS (the article), with floors for ideal sensors.
+  const Eigen::Vector3d gyro_rms =
+      s.gyro_ac_rms_rad_s.cwiseMax(params_.seed_gyro_noise_floor_rad_s);
+  const double acc_rms =
+      std::max(s.acc_ac_rms_m_s2.norm() / std::sqrt(3.0), params_.seed_acc_noise_floor_m_s2);
+  const double q_std = acc_rms / (2.0 * s.gravity_ref_m_s2);  // small angle theta: dq = theta/2
+  s.seed_gyro_bias_rad_s = bias;
+  s.seed.x.head<3>().setZero();
+  s.seed.x.tail<4>() = quatToWxyz(q0);
+  s.seed.P = Matrix7d::Identity() * params_.seed_initial_p;
+  s.seed.q_diag.head<3>() = gyro_rms.cwiseProduct(gyro_rms);
+  s.seed.q_diag.tail<4>().setConstant(q_std * q_std);
+  s.seed.r_diag = s.seed.q_diag;
+
+  // MEKF: attitude error covariance with tilt and heading parts, expressed in the body frame.
+  s.mekf.q_nav_body = q0;
+  s.mekf.bias_rad_s = bias;
+  const double tilt2 = params_.mekf_initial_tilt_std_rad * params_.mekf_initial_tilt_std_rad;
+  const double head2 = params_.mekf_initial_heading_std_rad * params_.mekf_initial_heading_std_rad;
+  const Eigen::Matrix3d P_nav =
+      tilt2 * Eigen::Matrix3d::Identity() + (head2 - tilt2) * s.up_nav * s.up_nav.transpose();
+  const Eigen::Matrix3d C0 = q0.toRotationMatrix();
+  const double b_std =
+      at_rest ? params_.mekf_initial_bias_std_rad_s : params_.mekf_unaligned_bias_std_rad_s;
+  s.mekf.P.setZero();
+  s.mekf.P.block<3, 3>(0, 0) = C0.transpose() * P_nav * C0;
+  s.mekf.P.block<3, 3>(3, 3) = Eigen::Matrix3d::Identity() * b_std * b_std;
+}
+
+GateDecision Ahrs::accGate(const ImuSample& imu) {
+  const double dev = std::abs(imu.acc_body_m_s2.norm() - state_.gravity_ref_m_s2);
+  GateDecision d = GateDecision::kUsed;
+  if (params_.gates_enabled) {
+    d = state_.acc_gate.evaluate(dev <= params_.acc_norm_tolerance_m_s2,
+                                 GateDecision::kRejectedNorm, imu.t_s, params_.acc_holdoff_s);
+  }
+  if (d == GateDecision::kUsed)
+    ++state_.counters.acc_used;
+  else
+    ++state_.counters.acc_rejected;
+  return d;
+}
+
+GateDecision Ahrs::magGate(const ImuSample& imu, const Eigen::Vector3d& omega,
+                           const Eigen::Vector3d& up_body, Eigen::Vector3d& mag_body,
+                           double& mag_dt_s) {
+  AhrsState& s = state_;
+  if (!s.mag_available)
+    return GateDecision::kDisabled;
+  if (!s.mag_pending || s.pending_mag.t_s > imu.t_s)
+    return GateDecision::kNoSample;
+  s.mag_pending = false;
+  const MagSample& m = s.pending_mag;
+  const double age = imu.t_s - m.t_s;
+  mag_dt_s = s.have_last_mag_used ? m.t_s - s.t_last_mag_s : 0.0;
+  s.have_last_mag_used = true;
+  s.t_last_mag_s = m.t_s;
+  if (age > params_.mag_max_age_s) {
+    ++s.counters.mag_stale;
+    return GateDecision::kStale;
+  }
+  // The body turned by omega*age since the sample: express the field at the IMU time.
+  mag_body = quatFromRotationVector(omega * age).toRotationMatrix().transpose() * m.mag_sensor_uT;
+  GateDecision d = GateDecision::kUsed;
+  if (params_.gates_enabled) {
+    const bool norm_ok =
+        std::abs(mag_body.norm() - s.mag_ref_norm_uT) <= params_.mag_norm_tolerance_uT;
+    // Dip against the estimated gravity direction: steadier than the raw accelerometer in motion.
+    const bool dip_ok = std::abs(angleBetweenVectors(up_body, mag_body) - s.dip_ref_rad) <=
+                        params_.dip_tolerance_rad;
+    const GateDecision reason = !norm_ok ? GateDecision::kRejectedNorm : GateDecision::kRejectedDip;
+    d = s.mag_gate.evaluate(norm_ok && dip_ok, reason, m.t_s, params_.mag_holdoff_s);
+  }
+  switch (d) {
+    case GateDecision::kUsed:
+      ++s.counters.mag_used;
+      break;
+    case GateDecision::kRejectedNorm:
+      ++s.counters.mag_rejected_norm;
+      break;
+    case GateDecision::kRejectedDip:
+      ++s.counters.mag_rejected_dip;
+      break;
+    default:
+      ++s.counters.mag_holdoff;
+      break;
+  }
+  return d;
+}
+
+AhrsOutput Ahrs::updateImu(const ImuSample& imu) {
+  AhrsState& s = state_;
+  AhrsOutput out = s.last_output;
+  out.t_s = imu.t_s;
+  out.mode = params_.mode;
+  out.frame = params_.frame;
+  const char* error = nullptr;
+  if (!std::isfinite(imu.t_s) || !finite3(imu.gyro_body_rad_s) || !finite3(imu.acc_body_m_s2))
+    error = "IMU sample has NaN/Inf";
+  else if (imu.acc_body_m_s2.norm() <= 0.0)
+    error = "IMU acceleration is a zero vector";
+  else if (s.have_last_imu && imu.t_s <= s.t_last_imu_s)
+    error = "IMU time is not increasing";
+  if (error != nullptr) {
+    ++s.counters.imu_bad_input;
+    out.input_ok = false;
+    out.input_error = error;
+    return out;
+  }
+  out.input_ok = true;
+  out.input_error = "";
+  ++s.counters.imu_samples;
+
+  double dt = s.have_last_imu ? imu.t_s - s.t_last_imu_s : 0.0;
+  if (dt > params_.max_imu_gap_s) {
+    ++s.counters.imu_gaps;
+    dt = 0.0;
+  }
+  if (!s.have_first_imu) {
+    s.have_first_imu = true;
+    s.t_first_imu_s = imu.t_s;
+  }
+  updateRestDetector(imu, dt);
+
+  if (!s.aligned) {
+    tryAlign(imu);
+    out.aligned = s.aligned;
+    out.acc_gate = out.mag_gate = GateDecision::kNotAligned;
+  }
+  if (s.aligned && out.aligned && s.have_last_imu) {
+    if (params_.mode == AhrsMode::kSeed)
+      stepSeed(imu, dt, out);
+    else
+      stepMekf(imu, dt, out);
+  }
+  if (s.aligned && !out.aligned)
+    out.aligned = true;  // the cycle that completed the alignment outputs q0
+  out.aligned_at_rest = s.aligned_at_rest;
+  out.at_rest = s.at_rest;
+  if (s.aligned)
+    fillAttitude(out);
+  if (!params_.use_magnetometer)
+    out.mag_gate = GateDecision::kDisabled;
+  s.have_last_imu = true;
+  s.t_last_imu_s = imu.t_s;
+  s.last_gyro_rad_s = imu.gyro_body_rad_s;
+  s.last_output = out;
+  return out;
+}
+
+void Ahrs::stepSeed(const ImuSample& imu, double dt, AhrsOutput& out) {
+  AhrsState& s = state_;
+  if (dt > 0.0)
+    seedPredict(s.seed, dt);
+  const Quat q_pred = s.seed.q();
+  const Eigen::Vector3d omega = imu.gyro_body_rad_s - s.seed_gyro_bias_rad_s;
+  const Eigen::Vector3d up_body = q_pred.toRotationMatrix().transpose() * s.up_nav;
+  Eigen::Vector3d mag_body = Eigen::Vector3d::Zero();
+  double mag_dt = 0.0;
+  out.acc_gate = accGate(imu);
+  out.mag_gate = magGate(imu, omega, up_body, mag_body, mag_dt);
+  out.acc_used = out.acc_gate == GateDecision::kUsed;
+  // Fig. 6: without a valid accelerometer the seed filter propagates the gyro only.
+  out.mag_used = out.acc_used && out.mag_gate == GateDecision::kUsed;
+  out.gn_iterations = 0;
+  out.gn_residual = 0.0;
+  out.gn_converged = false;
+  if (out.acc_used) {
+    std::array<VectorObservation, 2> obs{VectorObservation{s.up_nav, imu.acc_body_m_s2, 1.0},
+                                         VectorObservation{s.mag_ref_nav, mag_body, 1.0}};
+    const std::span<const VectorObservation> used(obs.data(), out.mag_used ? 2 : 1);
+    const GaussNewtonResult gn = solveGaussNewton(
+        used, q_pred, GaussNewtonOptions{params_.gn_max_iterations, params_.gn_tolerance_rad});
+    Quat q_obs = gn.q_nav_body;
+    if (q_obs.dot(q_pred) < 0.0)
+      q_obs.coeffs() = -q_obs.coeffs();  // q and -q are the same rotation: stay near x^-
+    seedUpdate(s.seed, omega, &q_obs);
+    out.gn_iterations = gn.iterations;
+    out.gn_residual = gn.residual;
+    out.gn_converged = gn.converged;
+  } else {
+    seedUpdate(s.seed, omega, nullptr);
+  }
+  out.omega_body_rad_s = s.seed.omega();
+  out.gyro_bias_rad_s = s.seed_gyro_bias_rad_s;
+  out.p_size = 7;
+  out.p_diag = s.seed.P.diagonal();
+}
+
+void Ahrs::stepMekf(const ImuSample& imu, double dt, AhrsOutput& out) {
+  AhrsState& s = state_;
+  const Eigen::Vector3d omega = imu.gyro_body_rad_s - s.mekf.bias_rad_s;
+  if (dt > 0.0) {
+    const Eigen::Vector3d omega_mid =
+        0.5 * (imu.gyro_body_rad_s + s.last_gyro_rad_s) - s.mekf.bias_rad_s;
+    mekfPredict(s.mekf, omega_mid, dt, params_.gyro_noise_density_rad_s_rthz,
+                params_.gyro_bias_random_walk_rad_s2_rthz);
+  }
+  const double dt_var = std::max(dt, 1e-4);
+  if (s.at_rest) {
+    const double nd = params_.rest_gyro_noise_density_rad_s_rthz;
+    mekfUpdateRestBias(s.mekf, imu.gyro_body_rad_s, nd * nd / dt_var);
+  }
+  const Eigen::Vector3d up_body = s.mekf.q_nav_body.toRotationMatrix().transpose() * s.up_nav;
+  Eigen::Vector3d mag_body = Eigen::Vector3d::Zero();
+  double mag_dt = 0.0;
+  out.acc_gate = accGate(imu);
+  out.mag_gate = magGate(imu, omega, up_body, mag_body, mag_dt);
+  out.acc_used = out.acc_gate == GateDecision::kUsed;
+  if (out.acc_used) {
+    const double dev = std::abs(imu.acc_body_m_s2.norm() - s.gravity_ref_m_s2);
+    const double r = dev / params_.acc_dynamic_scale_m_s2;
+    const double nd = params_.acc_direction_noise_rad_rts;
+    mekfUpdateGravity(s.mekf, imu.acc_body_m_s2, s.up_nav, nd * nd / dt_var * (1.0 + r * r));
+  }
+  out.mag_used = false;
+  if (out.mag_gate == GateDecision::kUsed) {
+    const double nd = params_.mag_heading_noise_rad_rts;
+    const double interval = std::clamp(mag_dt, dt_var, 1.0);
+    out.mag_used = mekfUpdateHeading(s.mekf, mag_body, s.mag_ref_nav, s.up_nav, nd * nd / interval);
+  }
+  out.gn_iterations = 0;
+  out.gn_residual = 0.0;
+  out.gn_converged = false;
+  out.omega_body_rad_s = imu.gyro_body_rad_s - s.mekf.bias_rad_s;
+  out.gyro_bias_rad_s = s.mekf.bias_rad_s;
+  out.p_size = 6;
+  out.p_diag.head<6>() = s.mekf.P.diagonal();
+  out.p_diag[6] = 0.0;
+}
+
+void Ahrs::fillAttitude(AhrsOutput& out) const {
+  out.q_nav_body = params_.mode == AhrsMode::kSeed ? state_.seed.q() : state_.mekf.q_nav_body;
+  out.q_nav_body.normalize();
+  out.C_nav_body = out.q_nav_body.toRotationMatrix();
+  out.euler = eulerFromDcm(out.C_nav_body);
+}
+
+}  // namespace sins::ahrs

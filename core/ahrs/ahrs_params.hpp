@@ -1,0 +1,100 @@
+#pragma once
+// Parameters of the attitude and heading reference system (AHRS). Every field documents its unit
+// and why the default was chosen; the defaults are tuned for real MEMS sensors (ADIS16470-class
+// gyro, RM3100-class magnetometer, 100 Hz .. 2 kHz), not for the simulator.
+#include "core/types/samples.hpp"
+
+namespace sins::ahrs {
+
+/// Which estimator runs inside the AHRS.
+enum class AhrsMode {
+  kSeed,  ///< the article's 7-state EKF x = [omega q] with a Gauss-Newton quaternion observation
+  kMekf,  ///< multiplicative (error-state) EKF on attitude error + gyro bias (default)
+};
+
+/// Navigation frame of the output q_nav_body.
+enum class NavFrame {
+  kInitialBody,  ///< the article's frame: the body frame at the end of the initial alignment
+  kEnu,          ///< x east, y north (magnetic north rotated by the declination), z up
+  kNed,          ///< x north, y east, z down
+};
+
+const char* toString(AhrsMode mode);
+const char* toString(NavFrame frame);
+
+struct AhrsParams {
+  AhrsMode mode = AhrsMode::kMekf;
+  NavFrame frame = NavFrame::kEnu;
+  /// Magnetic declination, rad, east positive: true north = magnetic north rotated by -decl about
+  /// up. 0 means heading is referenced to magnetic north.
+  double declination_rad = 0.0;
+  /// false gives the inclination-only (6-D) filter: the magnetometer is ignored, heading comes
+  /// from the gyro only and starts at yaw 0 in Earth frames.
+  bool use_magnetometer = true;
+
+  // --- initial alignment (static period at start, the article's a_n0, m_n0, R0 = Q0) ---
+  double alignment_duration_s = 2.0;  ///< length of the static window, s
+  /// If no static window is found within this time, align on the last window anyway with zero
+  /// gyro bias (flagged in the output), s.
+  double alignment_timeout_s = 10.0;
+  /// A window is static when the RMS deviation of |gyro| stays below this and |mean gyro| is below
+  /// it too (no MEMS gyro has a larger bias after factory calibration), rad/s. 2 deg/s as vqf.
+  double rest_gyro_threshold_rad_s = 2.0 * kDegToRad;
+  /// ... and the RMS deviation of the accelerometer below this, m/s^2 (0.5 as vqf).
+  double rest_acc_threshold_m_s2 = 0.5;
+
+  // --- runtime rest detection (mekf: fast gyro-bias learning while still) ---
+  double rest_min_duration_s = 1.5;  ///< rest must last this long before it is declared, s
+  double rest_filter_tau_s = 0.5;    ///< low-pass time constant of the rest detector, s
+
+  // --- loose-coupling gates (the article's Fig. 6 plus a dip-angle test and hold-off) ---
+  bool gates_enabled = true;  ///< false uses every accelerometer and magnetometer sample
+  /// Accelerometer used only when | |a| - g | is below this, m/s^2 (0.1 g: allows hand-held motion
+  /// while rejecting hard accelerations, whose direction error would be up to ~6 deg).
+  double acc_norm_tolerance_m_s2 = 0.1 * kStandardGravity_m_s2;
+  /// Magnetometer used only when | |m| - |m_n0| | is below this, uT (real calibrations leave a few
+  /// uT of norm ripple; a nearby magnet or steel changes the norm by more).
+  double mag_norm_tolerance_uT = 5.0;
+  /// Magnetometer used only when the dip angle (between the gravity direction and m) is within
+  /// this of its value at alignment, rad.
+  double dip_tolerance_rad = 5.0 * kDegToRad;
+  double acc_holdoff_s = 0.1;  ///< accelerometer gate reopens after this long inside tolerance, s
+  double mag_holdoff_s = 1.0;  ///< magnetometer gate reopens after this long inside tolerance, s
+  /// A magnetometer sample older than this at the next IMU step is dropped, s.
+  double mag_max_age_s = 0.1;
+  /// An IMU gap longer than this is not integrated (the step is counted as a gap), s.
+  double max_imu_gap_s = 0.5;
+
+  // --- seed: Gauss-Newton on eq. 8 ---
+  int gn_max_iterations = 10;      ///< iteration cap
+  double gn_tolerance_rad = 1e-9;  ///< converged when the rotation step is below this, rad
+
+  // --- seed: noise (R0 = Q0 from the alignment's AC RMS, with floors for ideal sensors) ---
+  double seed_gyro_noise_floor_rad_s = 1e-4;  ///< lower bound on the gyro AC RMS, rad/s
+  double seed_acc_noise_floor_m_s2 = 1e-3;    ///< lower bound on the accelerometer AC RMS, m/s^2
+  double seed_initial_p = 1e-4;  ///< initial P diagonal (the article: "a relatively small value")
+
+  // --- mekf: noise densities (set the filter's time constants: tau = density / gyro density) ---
+  /// Gyro angle random walk used by the filter, rad/s/sqrt(Hz). Deliberately larger than the
+  /// ADIS16470 datasheet (0.008 deg/s/sqrt(Hz)) to cover scale-factor and misalignment errors.
+  double gyro_noise_density_rad_s_rthz = 0.3 * kDegToRad;
+  /// Gyro bias random walk, rad/s^2/sqrt(Hz) (i.e. rad/s per sqrt(s)).
+  double gyro_bias_random_walk_rad_s2_rthz = 1e-4;
+  /// Gravity-direction noise density, rad*sqrt(s): tilt time constant = this / gyro density
+  /// (3 s with the defaults, as vqf's tauAcc).
+  double acc_direction_noise_rad_rts = 0.9 * kDegToRad;
+  /// Extra accelerometer noise while moving: the variance is multiplied by 1 + (dev / scale)^2
+  /// with dev = | |a| - g |, m/s^2.
+  double acc_dynamic_scale_m_s2 = 0.3;
+  /// Heading noise density of the magnetometer, rad*sqrt(s): heading time constant = this / gyro
+  /// density (9 s with the defaults, as vqf's tauMag).
+  double mag_heading_noise_rad_rts = 2.7 * kDegToRad;
+  /// Gyro white noise at rest for the bias pseudo-measurement, rad/s/sqrt(Hz).
+  double rest_gyro_noise_density_rad_s_rthz = 0.05 * kDegToRad;
+  double mekf_initial_tilt_std_rad = 1.0 * kDegToRad;      ///< after alignment, rad
+  double mekf_initial_heading_std_rad = 3.0 * kDegToRad;   ///< after alignment, rad
+  double mekf_initial_bias_std_rad_s = 0.2 * kDegToRad;    ///< after a static alignment, rad/s
+  double mekf_unaligned_bias_std_rad_s = 1.0 * kDegToRad;  ///< after the alignment timeout, rad/s
+};
+
+}  // namespace sins::ahrs

@@ -1,0 +1,90 @@
+#include "core/ahrs/mekf.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+namespace sins::ahrs {
+
+namespace {
+
+template <int M>
+void applyUpdate(MekfState& s, const Eigen::Matrix<double, M, 6>& H,
+                 const Eigen::Matrix<double, M, 1>& innovation,
+                 const Eigen::Matrix<double, M, M>& R) {
+  using MatMM = Eigen::Matrix<double, M, M>;
+  const Eigen::Matrix<double, 6, M> PHt = s.P * H.transpose();
+  const MatMM S = H * PHt + R;
+  Eigen::Matrix<double, 6, M> K;
+  if constexpr (M == 1) {
+    K = PHt / S(0, 0);  // scalar innovation: a division is the solve
+  } else {
+    K = S.ldlt().solve(PHt.transpose()).transpose();
+  }
+  const Eigen::Matrix<double, 6, 1> dx = K * innovation;
+  s.q_nav_body = (s.q_nav_body * quatFromRotationVector(dx.head<3>())).normalized();
+  s.bias_rad_s += dx.tail<3>();
+  const Matrix6d IKH = Matrix6d::Identity() - K * H;
+  s.P = IKH * s.P * IKH.transpose() + K * R * K.transpose();  // Joseph form
+  s.P = 0.5 * (s.P + s.P.transpose()).eval();
+}
+
+}  // namespace
+
+void mekfPredict(MekfState& s, const Eigen::Vector3d& omega, double dt, double gyro_nd,
+                 double bias_rw) {
+  const Quat dq = quatFromRotationVector(omega * dt);
+  s.q_nav_body = (s.q_nav_body * dq).normalized();
+  // dtheta_k = R(omega dt)^T dtheta_{k-1} - dt * db.
+  Matrix6d F = Matrix6d::Identity();
+  F.block<3, 3>(0, 0) = dq.toRotationMatrix().transpose();
+  F.block<3, 3>(0, 3) = -dt * Eigen::Matrix3d::Identity();
+  s.P = F * s.P * F.transpose();
+  s.P.diagonal().head<3>().array() += gyro_nd * gyro_nd * dt;
+  s.P.diagonal().tail<3>().array() += bias_rw * bias_rw * dt;
+  s.P = 0.5 * (s.P + s.P.transpose()).eval();
+}
+
+void mekfUpdateGravity(MekfState& s, const Eigen::Vector3d& acc_body, const Eigen::Vector3d& up_nav,
+                       double var) {
+  const Eigen::Matrix3d C = s.q_nav_body.toRotationMatrix();
+  const Eigen::Vector3d h = C.transpose() * up_nav;  // predicted up in body
+  // C_true^T n = (I - [dtheta]x) C^T n = h + [h]x dtheta.
+  Eigen::Matrix<double, 3, 6> H = Eigen::Matrix<double, 3, 6>::Zero();
+  H.block<3, 3>(0, 0) = skew(h);
+  const Eigen::Vector3d innovation = acc_body.normalized() - h;
+  applyUpdate<3>(s, H, innovation, Eigen::Matrix3d::Identity() * var);
+}
+
+bool mekfUpdateHeading(MekfState& s, const Eigen::Vector3d& mag_body,
+                       const Eigen::Vector3d& mag_ref_nav, const Eigen::Vector3d& up_nav,
+                       double var) {
+  const Eigen::Matrix3d C = s.q_nav_body.toRotationMatrix();
+  const Eigen::Vector3d m_nav = C * mag_body.normalized();
+  const Eigen::Vector3d r_nav = mag_ref_nav.normalized();
+  const Eigen::Vector3d m_h = m_nav - m_nav.dot(up_nav) * up_nav;
+  const Eigen::Vector3d r_h = r_nav - r_nav.dot(up_nav) * up_nav;
+  constexpr double kMinHorizontal = 0.05;  // |horizontal| of a unit field: dip < 87 deg
+  if (m_h.norm() < kMinHorizontal || r_h.norm() < kMinHorizontal)
+    return false;
+  // e = angle that rotates the reference onto the measured field about up. If the estimate is
+  // rotated by eps about up (C = Rz(eps) C_true) then e = eps; with C_true = C exp(dtheta),
+  // eps = -up^T C dtheta.
+  const double e = std::atan2(r_h.cross(m_h).dot(up_nav), r_h.dot(m_h));
+  Eigen::Matrix<double, 1, 6> H = Eigen::Matrix<double, 1, 6>::Zero();
+  H.block<1, 3>(0, 0) = -(up_nav.transpose() * C);
+  Eigen::Matrix<double, 1, 1> innovation;
+  innovation << e;  // z - h(0), with h(dtheta) = H dtheta
+  Eigen::Matrix<double, 1, 1> R;
+  R << var;
+  applyUpdate<1>(s, H, innovation, R);
+  return true;
+}
+
+void mekfUpdateRestBias(MekfState& s, const Eigen::Vector3d& gyro_meas, double var) {
+  Eigen::Matrix<double, 3, 6> H = Eigen::Matrix<double, 3, 6>::Zero();
+  H.block<3, 3>(0, 3) = Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d innovation = gyro_meas - s.bias_rad_s;
+  applyUpdate<3>(s, H, innovation, Eigen::Matrix3d::Identity() * var);
+}
+
+}  // namespace sins::ahrs
