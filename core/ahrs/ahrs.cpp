@@ -50,6 +50,10 @@ const char* toString(GateDecision d) {
       return "rejected: NaN/Inf or zero vector";
     case GateDecision::kStale:
       return "rejected: sample too old";
+    case GateDecision::kRejectedInnovation:
+      return "rejected: heading disagrees with the gyro";
+    case GateDecision::kUnusedNoAcc:
+      return "unused: accelerometer rejected (seed)";
   }
   return "?";
 }
@@ -144,6 +148,7 @@ void Ahrs::align(bool at_rest) {
   const AlignmentWindow& w = s.window;
   s.aligned = true;
   s.aligned_at_rest = at_rest;
+  s.t_last_heading_update_s = s.window.t_last_s;
   s.mag_available = params_.use_magnetometer && w.n_mag > 0;
   const Eigen::Vector3d up_body = w.meanAcc().normalized();
   s.gravity_ref_m_s2 = w.meanAcc().norm();
@@ -343,6 +348,11 @@ void Ahrs::stepSeed(const ImuSample& imu, double dt, AhrsOutput& out) {
   out.acc_used = out.acc_gate == GateDecision::kUsed;
   // Fig. 6: without a valid accelerometer the seed filter propagates the gyro only.
   out.mag_used = out.acc_used && out.mag_gate == GateDecision::kUsed;
+  if (!out.acc_used && out.mag_gate == GateDecision::kUsed) {
+    out.mag_gate = GateDecision::kUnusedNoAcc;
+    --s.counters.mag_used;
+    ++s.counters.mag_unused_no_acc;
+  }
   out.gn_iterations = 0;
   out.gn_residual = 0.0;
   out.gn_converged = false;
@@ -398,7 +408,21 @@ void Ahrs::stepMekf(const ImuSample& imu, double dt, AhrsOutput& out) {
   if (out.mag_gate == GateDecision::kUsed) {
     const double nd = params_.mag_heading_noise_rad_rts;
     const double interval = std::clamp(mag_dt, dt_var, 1.0);
-    out.mag_used = mekfUpdateHeading(s.mekf, mag_body, s.mag_ref_nav, s.up_nav, nd * nd / interval);
+    const bool innovation_test = params_.gates_enabled && imu.t_s - s.t_last_heading_update_s <
+                                                              params_.mag_innovation_timeout_s;
+    const HeadingUpdate hu =
+        mekfUpdateHeading(s.mekf, mag_body, s.mag_ref_nav, s.up_nav, nd * nd / interval,
+                          innovation_test ? params_.mag_innovation_tolerance_rad : 1e9);
+    out.mag_used = hu == HeadingUpdate::kUsed;
+    if (out.mag_used) {
+      s.t_last_heading_update_s = imu.t_s;
+    } else if (hu == HeadingUpdate::kRejectedInnovation) {
+      out.mag_gate = GateDecision::kRejectedInnovation;
+      s.mag_gate.open = false;  // the hold-off applies as for the other magnetometer tests
+      s.mag_gate.inside_since_valid = false;
+      --s.counters.mag_used;
+      ++s.counters.mag_rejected_innovation;
+    }
   }
   out.gn_iterations = 0;
   out.gn_residual = 0.0;

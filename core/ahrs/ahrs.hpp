@@ -48,7 +48,8 @@ struct AhrsState {
   bool mag_pending = false;
   MagSample pending_mag;
   bool have_last_mag_used = false;
-  double t_last_mag_s = 0.0;  ///< time of the previous consumed magnetometer sample
+  double t_last_mag_s = 0.0;             ///< time of the previous consumed magnetometer sample
+  double t_last_heading_update_s = 0.0;  ///< mekf: last magnetometer heading correction
 
   // Rest detector (low-passed bias-free rate and accelerometer).
   bool rest_lp_init = false;

@@ -11,15 +11,17 @@ namespace sins::ahrs {
 
 /// What a gate decided about one sensor in one cycle.
 enum class GateDecision : std::uint8_t {
-  kUsed,              ///< the sample went into the filter
-  kNoSample,          ///< no new sample this cycle (magnetometer slower than the IMU)
-  kNotAligned,        ///< still in the initial alignment
-  kDisabled,          ///< sensor switched off (6-D mode, or no magnetometer during alignment)
-  kRejectedNorm,      ///< | |a| - g | or | |m| - |m_n0| | outside its tolerance
-  kRejectedDip,       ///< dip angle differs from its initial value by more than the tolerance
-  kHoldOff,           ///< back inside tolerance, but not yet for the hold-off time
-  kRejectedBadInput,  ///< NaN/Inf, or a zero vector
-  kStale,             ///< magnetometer sample too old at the next IMU step
+  kUsed,                ///< the sample went into the filter
+  kNoSample,            ///< no new sample this cycle (magnetometer slower than the IMU)
+  kNotAligned,          ///< still in the initial alignment
+  kDisabled,            ///< sensor switched off (6-D mode, or no magnetometer during alignment)
+  kRejectedNorm,        ///< | |a| - g | or | |m| - |m_n0| | outside its tolerance
+  kRejectedDip,         ///< dip angle differs from its initial value by more than the tolerance
+  kHoldOff,             ///< back inside tolerance, but not yet for the hold-off time
+  kRejectedBadInput,    ///< NaN/Inf, or a zero vector
+  kStale,               ///< magnetometer sample too old at the next IMU step
+  kRejectedInnovation,  ///< mekf: heading disagrees with the gyro-propagated heading
+  kUnusedNoAcc,         ///< seed: magnetometer valid, but unused while the accelerometer is not
 };
 
 const char* toString(GateDecision decision);
@@ -36,6 +38,8 @@ struct AhrsCounters {
   std::uint64_t mag_rejected_norm = 0;
   std::uint64_t mag_rejected_dip = 0;
   std::uint64_t mag_holdoff = 0;
+  std::uint64_t mag_rejected_innovation = 0;
+  std::uint64_t mag_unused_no_acc = 0;
   std::uint64_t mag_bad_input = 0;
   std::uint64_t mag_stale = 0;
   std::uint64_t rest_samples = 0;

@@ -58,6 +58,14 @@ struct AhrsParams {
   /// Magnetometer used only when the dip angle (between the gravity direction and m) is within
   /// this of its value at alignment, rad.
   double dip_tolerance_rad = 5.0 * kDegToRad;
+  /// mekf: the magnetometer heading is not used when it disagrees with the gyro-propagated
+  /// heading by more than max(this, 3 sigma of the heading estimate), rad: catches disturbances
+  /// that keep |m| and the dip angle (a magnet beside the sensor). The gate widens by itself as
+  /// the heading uncertainty grows without magnetometer updates.
+  double mag_innovation_tolerance_rad = 5.0 * kDegToRad;
+  /// ... and it is not applied at all after this long without a heading update, so a heading
+  /// that really drifted is corrected again, s.
+  double mag_innovation_timeout_s = 20.0;
   double acc_holdoff_s = 0.1;  ///< accelerometer gate reopens after this long inside tolerance, s
   double mag_holdoff_s = 1.0;  ///< magnetometer gate reopens after this long inside tolerance, s
   /// A magnetometer sample older than this at the next IMU step is dropped, s.

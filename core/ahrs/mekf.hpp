@@ -26,12 +26,15 @@ void mekfPredict(MekfState& s, const Eigen::Vector3d& omega_rad_s, double dt_s, 
 void mekfUpdateGravity(MekfState& s, const Eigen::Vector3d& acc_body, const Eigen::Vector3d& up_nav,
                        double var);
 
+enum class HeadingUpdate { kUsed, kNoHorizontal, kRejectedInnovation };
+
 /// Heading from the magnetometer: the yaw angle between the horizontal part of C * mag_body and
-/// that of mag_ref_nav, about up_nav; variance var (rad^2). Returns false if either horizontal
-/// part is too small to define a heading.
-bool mekfUpdateHeading(MekfState& s, const Eigen::Vector3d& mag_body,
-                       const Eigen::Vector3d& mag_ref_nav, const Eigen::Vector3d& up_nav,
-                       double var);
+/// that of mag_ref_nav, about up_nav; variance var (rad^2). Not applied if either horizontal part
+/// is too small to define a heading, or if |innovation| exceeds max(max_innovation_rad,
+/// 3 sigma of the predicted heading) (a disturbance that keeps |m| and the dip angle).
+HeadingUpdate mekfUpdateHeading(MekfState& s, const Eigen::Vector3d& mag_body,
+                                const Eigen::Vector3d& mag_ref_nav, const Eigen::Vector3d& up_nav,
+                                double var, double max_innovation_rad);
 
 /// At rest: the bias-compensated rate is zero, so gyro_meas is a measurement of the bias with
 /// variance var ((rad/s)^2) per axis.

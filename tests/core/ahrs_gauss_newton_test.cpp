@@ -36,7 +36,8 @@ TEST(AhrsGaussNewton, ConvergesExactlyFromAnyStartWithin90Degrees) {
     const Quat q_start = q_true * quatFromRotationVector(randomUnit(rng) * angle(rng));
     const GaussNewtonResult r = solveGaussNewton(obs, q_start, GaussNewtonOptions{20, 1e-10});
     ASSERT_TRUE(r.converged) << "trial " << trial;
-    EXPECT_LT(rotationVectorFromQuat(q_true.conjugate() * r.q_nav_body).norm(), 1e-9) << "trial " << trial;
+    EXPECT_LT(rotationVectorFromQuat(q_true.conjugate() * r.q_nav_body).norm(), 1e-9)
+        << "trial " << trial;
     EXPECT_LT(r.residual, 1e-15);
     worst_iterations = std::max(worst_iterations, r.iterations);
   }
@@ -58,7 +59,8 @@ TEST(AhrsGaussNewton, MatchesWahbaSvdOnNoisyVectors) {
     const Quat q_wahba = solveWahbaSvd(obs);
     const GaussNewtonResult r = solveGaussNewton(obs, q_true, GaussNewtonOptions{30, 1e-12});
     ASSERT_TRUE(r.converged);
-    EXPECT_LT(rotationVectorFromQuat(q_wahba.conjugate() * r.q_nav_body).norm(), 1e-7) << "trial " << trial;
+    EXPECT_LT(rotationVectorFromQuat(q_wahba.conjugate() * r.q_nav_body).norm(), 1e-7)
+        << "trial " << trial;
     // Noisy vectors: a non-zero residual, and the solution is near (not at) the truth.
     EXPECT_GT(r.residual, 0.0);
     EXPECT_LT(angleBetween(r.q_nav_body, q_true), 10.0 * kDegToRad);
