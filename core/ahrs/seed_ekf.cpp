@@ -29,38 +29,43 @@ void symmetrise(Matrix7d& P) {
 void seedPredict(SeedEkfState& s, double dt_s) {
   const Eigen::Vector3d w = s.x.head<3>();
   const Eigen::Vector4d q = s.x.tail<4>();
-  Matrix7d A = Matrix7d::Identity();
-  A.block<4, 4>(3, 3) += 0.5 * dt_s * omegaMatrix(w);
-  A.block<4, 3>(3, 0) = 0.5 * dt_s * xiMatrix(q);
-  s.x.tail<4>() = A.block<4, 4>(3, 3) * q;
+  // A = [I3 0; B D] with B = (T/2) Xi(q), D = I4 + (T/2) Omega(w); P' = A P A^T by blocks
+  // (the identity rows cost nothing).
+  const Eigen::Matrix<double, 4, 3> B = 0.5 * dt_s * xiMatrix(q);
+  const Eigen::Matrix4d D = Eigen::Matrix4d::Identity() + 0.5 * dt_s * omegaMatrix(w);
+  s.x.tail<4>() = D * q;
   normaliseQuat(s.x);
-  s.P = A * s.P * A.transpose();
-  s.P.diagonal() += s.q_diag;
+  Matrix7d AP;
+  AP.topRows<3>() = s.P.topRows<3>();
+  AP.bottomRows<4>() = B * s.P.topRows<3>() + D * s.P.bottomRows<4>();
+  Matrix7d P;
+  P.leftCols<3>() = AP.leftCols<3>();
+  P.rightCols<4>() = AP.leftCols<3>() * B.transpose() + AP.rightCols<4>() * D.transpose();
+  P.diagonal() += s.q_diag;
+  s.P = P;
   symmetrise(s.P);
 }
 
 void seedUpdate(SeedEkfState& s, const Eigen::Vector3d& omega_meas, const Quat* q_obs) {
   if (q_obs != nullptr) {
-    // H = I7: S = P + R, K = P S^-1 (S symmetric, so K^T = S^-1 P: one LDLT solve).
+    // H = I7: S = P + R (SPD), K = P S^-1, so K^T = S^-1 P: one Cholesky solve. Eq. 4 as
+    // printed, P = (I - K) P, then symmetrised.
     Vector7d z;
     z.head<3>() = omega_meas;
     z.tail<4>() = quatToWxyz(*q_obs);
     Matrix7d S = s.P;
     S.diagonal() += s.r_diag;
-    const Matrix7d K = S.ldlt().solve(s.P).transpose();
+    const Matrix7d K = S.llt().solve(s.P).transpose();
     s.x += K * (z - s.x);
-    const Matrix7d IKH = Matrix7d::Identity() - K;
-    s.P = IKH * s.P * IKH.transpose() + K * s.r_diag.asDiagonal() * K.transpose();
+    s.P -= K * s.P;
   } else {
     // H = [I3 0]: only the rate is observed.
     Eigen::Matrix3d S = s.P.block<3, 3>(0, 0);
     S.diagonal() += s.r_diag.head<3>();
     const Eigen::Matrix<double, 7, 3> K =
-        S.ldlt().solve(s.P.block<3, 7>(0, 0)).transpose();  // P H^T S^-1
+        S.llt().solve(s.P.block<3, 7>(0, 0)).transpose();  // P H^T S^-1
     s.x += K * (omega_meas - s.x.head<3>());
-    Eigen::Matrix<double, 7, 7> IKH = Matrix7d::Identity();
-    IKH.block<7, 3>(0, 0) -= K;
-    s.P = IKH * s.P * IKH.transpose() + K * s.r_diag.head<3>().asDiagonal() * K.transpose();
+    s.P -= K * s.P.topRows<3>();
   }
   normaliseQuat(s.x);
   symmetrise(s.P);

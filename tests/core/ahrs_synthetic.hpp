@@ -109,7 +109,7 @@ struct AttitudeErrors {
 
 /// Errors of q_nav_body against truth for samples with t >= t_from (aligned samples only).
 /// Inclination error: angle between true and estimated body-frame "up"; heading error: the yaw
-/// angle of the residual rotation q_truth^-1... expressed about the navigation up axis.
+/// angle of the nav-frame error rotation about the navigation up axis.
 inline AttitudeErrors attitudeErrors(const std::vector<AhrsOutput>& out,
                                      const std::vector<Quat>& truth_nav_body, double t_from,
                                      const Eigen::Vector3d& up_nav = Eigen::Vector3d::UnitZ()) {
