@@ -1,0 +1,62 @@
+#include "io/source/data_source.hpp"
+
+namespace sins::io {
+
+QString sourceStateName(SourceState state) {
+  switch (state) {
+    case SourceState::Disconnected:
+      return QStringLiteral("disconnected");
+    case SourceState::Connecting:
+      return QStringLiteral("connecting");
+    case SourceState::Connected:
+      return QStringLiteral("connected");
+    case SourceState::Reconnecting:
+      return QStringLiteral("reconnecting");
+    case SourceState::Stalled:
+      return QStringLiteral("stalled");
+    case SourceState::Replaying:
+      return QStringLiteral("replaying");
+    case SourceState::Paused:
+      return QStringLiteral("paused");
+    case SourceState::Finished:
+      return QStringLiteral("finished");
+    case SourceState::Error:
+      return QStringLiteral("error");
+  }
+  return QStringLiteral("unknown");
+}
+
+void registerIoMetaTypes() {
+  // qRegisterMetaType is itself idempotent and thread-safe.
+  qRegisterMetaType<sins::io::SourceState>("sins::io::SourceState");
+  qRegisterMetaType<sins::io::SourceCounters>("sins::io::SourceCounters");
+  qRegisterMetaType<sins::io::SampleBatch>("sins::io::SampleBatch");
+}
+
+DataSource::DataSource(QObject* parent) : QObject(parent) {
+  registerIoMetaTypes();
+}
+
+DataSource::~DataSource() = default;
+
+bool DataSource::sendToDevice(const QByteArray& /*bytes*/) {
+  return false;
+}
+
+void DataSource::setState(SourceState state, const QString& reason) {
+  if (state == state_ && reason == reason_)
+    return;
+  state_ = state;
+  reason_ = reason;
+  emit stateChanged(state_, reason_);
+}
+
+void DataSource::deliverBytes(const QByteArray& chunk) {
+  if (chunk.isEmpty())
+    return;
+  counters_.bytes_received += static_cast<std::uint64_t>(chunk.size());
+  ++counters_.chunks_received;
+  emit bytesReceived(chunk);
+}
+
+}  // namespace sins::io

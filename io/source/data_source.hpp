@@ -1,0 +1,98 @@
+#pragma once
+// The one interface between a sample stream (serial port, simulated device, replayed file) and its
+// consumers (the GUI worker, the headless `monitor`, the recorder). Every source delivers the raw
+// byte stream in chunks (what the recorder keeps) and, when it decodes, SI samples in batches.
+#include <QByteArray>
+#include <QMetaType>
+#include <QObject>
+#include <QString>
+
+#include <cstdint>
+#include <vector>
+
+#include "core/types/samples.hpp"
+
+namespace sins::io {
+
+/// Where a source is in its life. `Stalled` means "no bytes for a while": consumers must show a
+/// gap, never zero motion.
+enum class SourceState {
+  Disconnected,  ///< not started, or stopped
+  Connecting,    ///< first attempt to open
+  Connected,     ///< bytes are flowing (or expected to)
+  Reconnecting,  ///< the link was lost; retrying by itself
+  Stalled,       ///< open, but no bytes for longer than the stall timeout
+  Replaying,     ///< a file is playing (see ReplaySource::positionChanged)
+  Paused,        ///< a replay is paused
+  Finished,      ///< a replay reached the end of its file
+  Error,         ///< gave up; the reason says why
+};
+
+/// "connected", "reconnecting", ... for logs and the status bar.
+QString sourceStateName(SourceState state);
+
+/// Source-level counters (decoder counters come from the decoder).
+struct SourceCounters {
+  std::uint64_t bytes_received = 0;
+  std::uint64_t chunks_received = 0;
+  std::uint64_t bytes_sent = 0;     ///< host -> device (commands)
+  std::uint64_t reconnects = 0;     ///< successful re-opens after a loss
+  std::uint64_t link_losses = 0;    ///< ResourceError / device vanished
+  std::uint64_t stalls = 0;         ///< times the stream went quiet
+  std::uint64_t open_failures = 0;  ///< failed open attempts
+};
+
+/// Decoded samples of one delivery, passed by value across threads.
+struct SampleBatch {
+  std::vector<ImuSample> imu;
+  std::vector<MagSample> mag;
+  SourceCounters counters;  ///< the source's counters after this batch
+};
+
+/// Registers the io value types for queued (cross-thread) signal connections. Idempotent.
+void registerIoMetaTypes();
+
+class DataSource : public QObject {
+  Q_OBJECT
+ public:
+  explicit DataSource(QObject* parent = nullptr);
+  ~DataSource() override;
+
+  SourceState state() const { return state_; }
+  /// Human-readable reason for the current state ("port /dev/ttyUSB0 vanished; retry in 400 ms").
+  QString stateReason() const { return reason_; }
+  const SourceCounters& counters() const { return counters_; }
+  /// "serial /dev/ttyUSB0 @ 921600", "simulated device", "replay session.sinsrec".
+  virtual QString description() const = 0;
+
+ public slots:
+  virtual void start() = 0;
+  virtual void stop() = 0;
+  /// Sends host-to-device bytes (commands). Returns false when the source cannot send.
+  virtual bool sendToDevice(const QByteArray& bytes);
+
+ signals:
+  void stateChanged(sins::io::SourceState state, const QString& reason);
+  /// The raw stream, in the chunks it arrived in.
+  void bytesReceived(const QByteArray& chunk);
+  /// Decoded samples, in batches (emitted by sources that decode).
+  void samplesDecoded(const sins::io::SampleBatch& batch);
+
+ protected:
+  /// Changes state and emits stateChanged when the state or the reason changed.
+  void setState(SourceState state, const QString& reason);
+  /// Counts and emits one received chunk.
+  void deliverBytes(const QByteArray& chunk);
+  SourceCounters& mutableCounters() { return counters_; }
+
+ private:
+  SourceState state_ = SourceState::Disconnected;
+  QString reason_;
+  SourceCounters counters_;
+};
+
+}  // namespace sins::io
+
+Q_DECLARE_METATYPE(sins::io::SourceState)
+Q_DECLARE_METATYPE(sins::io::SourceCounters)
+Q_DECLARE_METATYPE(sins::io::SampleBatch)
