@@ -122,7 +122,10 @@ void SerialSource::onError(QSerialPort::SerialPortError error) {
   // ResourceError is what an unplugged USB adapter (or a closed pty master) produces; a read
   // error on a port that is open means the same thing in practice.
   if (error == QSerialPort::ResourceError || error == QSerialPort::ReadError) {
-    const QString why = port_->errorString();
+    const QString why = QStringLiteral("%1: %2").arg(error == QSerialPort::ResourceError
+                                                         ? QStringLiteral("ResourceError")
+                                                         : QStringLiteral("ReadError"),
+                                                     port_->errorString());
     // Closing the port inside its own error signal is unsafe; do it from the event loop.
     QTimer::singleShot(0, this, [this, why] { onLinkLost(why); });
   }
