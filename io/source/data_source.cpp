@@ -1,5 +1,7 @@
 #include "io/source/data_source.hpp"
 
+#include "io/source/stream_decoder.hpp"
+
 namespace sins::io {
 
 QString sourceStateName(SourceState state) {
@@ -33,8 +35,20 @@ void registerIoMetaTypes() {
   qRegisterMetaType<sins::io::SampleBatch>("sins::io::SampleBatch");
 }
 
-DataSource::DataSource(QObject* parent) : QObject(parent) {
+DataSource::DataSource(QObject* parent)
+    : QObject(parent), decoder_(std::make_unique<StreamDecoder>()) {
   registerIoMetaTypes();
+}
+
+void DataSource::setDecoding(bool on) {
+  if (on && !decoder_)
+    decoder_ = std::make_unique<StreamDecoder>();
+  else if (!on)
+    decoder_.reset();
+}
+
+wire::DecoderCounters DataSource::decoderCounters() const {
+  return decoder_ ? decoder_->counters() : wire::DecoderCounters{};
 }
 
 DataSource::~DataSource() = default;
@@ -57,6 +71,14 @@ void DataSource::deliverBytes(const QByteArray& chunk) {
   counters_.bytes_received += static_cast<std::uint64_t>(chunk.size());
   ++counters_.chunks_received;
   emit bytesReceived(chunk);
+  if (decoder_) {
+    SampleBatch batch;
+    decoder_->decode(chunk, batch);
+    if (!batch.empty()) {
+      batch.counters = counters_;
+      emit samplesDecoded(batch);
+    }
+  }
 }
 
 }  // namespace sins::io

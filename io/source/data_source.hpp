@@ -8,11 +8,15 @@
 #include <QString>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/types/samples.hpp"
+#include "io/wire/events.hpp"
 
 namespace sins::io {
+
+class StreamDecoder;
 
 /// Where a source is in its life. `Stalled` means "no bytes for a while": consumers must show a
 /// gap, never zero motion.
@@ -42,11 +46,21 @@ struct SourceCounters {
   std::uint64_t open_failures = 0;  ///< failed open attempts
 };
 
-/// Decoded samples of one delivery, passed by value across threads.
+/// What one delivery decoded to, passed by value across threads: samples in SI units, the
+/// device's replies, and the counters after this batch.
 struct SampleBatch {
   std::vector<ImuSample> imu;
   std::vector<MagSample> mag;
-  SourceCounters counters;  ///< the source's counters after this batch
+  std::vector<sins_wire_device_info_t> device_info;  ///< DEVICE_INFO frames, in order
+  std::vector<wire::AckEvent> acks;                  ///< ACK / NAK replies
+  std::vector<wire::CalibrationEvent> calibrations;  ///< CALIBRATION replies
+  SourceCounters counters;                           ///< the source's counters
+  wire::DecoderCounters decoder;                     ///< the decoder's counters
+
+  bool empty() const {
+    return imu.empty() && mag.empty() && device_info.empty() && acks.empty() &&
+           calibrations.empty();
+  }
 };
 
 /// Registers the io value types for queued (cross-thread) signal connections. Idempotent.
@@ -64,6 +78,13 @@ class DataSource : public QObject {
   const SourceCounters& counters() const { return counters_; }
   /// "serial /dev/ttyUSB0 @ 921600", "simulated device", "replay session.sinsrec".
   virtual QString description() const = 0;
+
+  /// Decode the received bytes into samplesDecoded batches (on by default: binary wire frames).
+  /// Off: bytes only (e.g. a recorder-only pipeline).
+  void setDecoding(bool on);
+  bool decoding() const { return decoder_ != nullptr; }
+  /// Counters of the decoder (all zero when decoding is off).
+  wire::DecoderCounters decoderCounters() const;
 
  public slots:
   virtual void start() = 0;
@@ -89,6 +110,7 @@ class DataSource : public QObject {
   SourceState state_ = SourceState::Disconnected;
   QString reason_;
   SourceCounters counters_;
+  std::unique_ptr<StreamDecoder> decoder_;
 };
 
 }  // namespace sins::io
