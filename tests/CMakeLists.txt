@@ -73,3 +73,11 @@ if(SINS_BUILD_BENCHMARKS)
     set_tests_properties(bench.smoke PROPERTIES LABELS bench TIMEOUT 600)
   endif()
 endif()
+
+# Reliability: fuzz targets (or, in normal builds, their corpus replayed as a test), fault
+# injection tests (label reliability) and the soak run (label soak, separate executable).
+add_subdirectory(fuzz)
+if(SINS_WITH_QT)
+  sins_add_gtest_suite(sins_reliability_tests reliability reliability sins_io)
+  sins_add_gtest_suite(sins_soak_tests soak reliability/soak sins_io)
+endif()
