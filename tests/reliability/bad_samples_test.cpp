@@ -41,9 +41,11 @@ TEST(BadSamples, CsvRowsWithNanOrInfAreRejectedAndCounted) {
                            "0.030,0,0,0,0,0,9.8,20,0,-40\n");
   EXPECT_EQ(csv.counters().bad_lines, 5u);
   EXPECT_EQ(csv.counters().imu_samples, 2u);
-  for (const auto& e : events)
-    if (const auto* imu = std::get_if<wire::ImuEvent>(&e))
+  for (const auto& e : events) {
+    if (const auto* imu = std::get_if<wire::ImuEvent>(&e)) {
       EXPECT_TRUE(imu->sample.acc_body_m_s2.allFinite() && imu->sample.gyro_body_rad_s.allFinite());
+    }
+  }
   EXPECT_STRNE(csv.lastError(), "");
 }
 
