@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "app/sim/output_writer.hpp"
+#include "app/sim/wire_writer.hpp"
 
 namespace sins::simapp {
 namespace {
@@ -101,7 +102,9 @@ std::unique_ptr<OutputWriter> makeStreamWriter(const std::string& format, ByteSi
                                                std::string& error) {
   if (format == "csv")
     return makeCsvLogWriter(sink);
-  error = "unknown output format '" + format + "' (available: csv)";
+  if (format == "wire")
+    return makeWireWriter(sink);
+  error = "unknown output format '" + format + "' (available: csv, wire)";
   return nullptr;
 }
 

@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
     sinks.push_back(simapp::openFileSink(opt.out_path, error));
     if (!sinks.back())
       return fail(error);
-    writers.push_back(simapp::makeStreamWriter(opt.format, *sinks.back(), error));
+    writers.push_back(
+        simapp::makeStreamWriter(opt.format.empty() ? "csv" : opt.format, *sinks.back(), error));
     if (!writers.back())
       return fail(error);
   }
@@ -78,7 +79,9 @@ int main(int argc, char** argv) {
       return fail(error);
     pty = p.get();
     sinks.push_back(std::move(p));
-    writers.push_back(simapp::makeStreamWriter(opt.format, *sinks.back(), error));
+    // A serial client expects what the MCU sends: binary wire frames unless told otherwise.
+    writers.push_back(
+        simapp::makeStreamWriter(opt.format.empty() ? "wire" : opt.format, *sinks.back(), error));
     if (!writers.back())
       return fail(error);
   }
