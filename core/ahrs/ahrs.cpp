@@ -64,6 +64,17 @@ bool finite3(const Eigen::Vector3d& v) {
   return v.allFinite();
 }
 
+// Far beyond any sensor this app reads (ADIS16470: 35 rad/s, 392 m/s^2; RM3100: 800 uT), yet small
+// enough that the filters' products cannot overflow: anything larger is corrupt data (found by
+// tests/reliability: 1e12 rad/s turned the seed EKF's output into NaN for good).
+constexpr double kMaxPlausibleGyro_rad_s = 1e3;
+constexpr double kMaxPlausibleAcc_m_s2 = 1e4;
+constexpr double kMaxPlausibleMag_uT = 1e5;
+
+bool within(const Eigen::Vector3d& v, double limit) {
+  return v.cwiseAbs().maxCoeff() <= limit;
+}
+
 double angleBetweenVectors(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
@@ -82,7 +93,8 @@ void Ahrs::reset() {
 
 bool Ahrs::updateMag(const MagSample& mag) {
   ++state_.counters.mag_samples;
-  if (!std::isfinite(mag.t_s) || !finite3(mag.mag_sensor_uT) || mag.mag_sensor_uT.norm() <= 0.0) {
+  if (!std::isfinite(mag.t_s) || !finite3(mag.mag_sensor_uT) || mag.mag_sensor_uT.norm() <= 0.0 ||
+      !within(mag.mag_sensor_uT, kMaxPlausibleMag_uT)) {
     ++state_.counters.mag_bad_input;
     return false;
   }
@@ -283,6 +295,9 @@ AhrsOutput Ahrs::updateImu(const ImuSample& imu) {
   const char* error = nullptr;
   if (!std::isfinite(imu.t_s) || !finite3(imu.gyro_body_rad_s) || !finite3(imu.acc_body_m_s2))
     error = "IMU sample has NaN/Inf";
+  else if (!within(imu.gyro_body_rad_s, kMaxPlausibleGyro_rad_s) ||
+           !within(imu.acc_body_m_s2, kMaxPlausibleAcc_m_s2))
+    error = "IMU sample out of range (corrupt data)";
   else if (imu.acc_body_m_s2.norm() <= 0.0)
     error = "IMU acceleration is a zero vector";
   else if (s.have_last_imu && imu.t_s <= s.t_last_imu_s)

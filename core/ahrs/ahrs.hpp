@@ -67,11 +67,12 @@ class Ahrs {
  public:
   explicit Ahrs(const AhrsParams& params = AhrsParams{});
 
-  /// One IMU cycle. Bad input (NaN/Inf, zero acceleration, non-increasing time) is skipped and
-  /// reported with input_ok = false; the state is then unchanged.
+  /// One IMU cycle. Bad input (NaN/Inf, zero acceleration, non-increasing time, a magnitude no
+  /// sensor produces: > 1e3 rad/s or > 1e4 m/s^2) is skipped and reported with input_ok = false;
+  /// the state is then unchanged.
   AhrsOutput updateImu(const ImuSample& imu);
   /// Queues a magnetometer sample (already calibrated, body frame, uT). Returns false (and counts
-  /// it) for NaN/Inf or a zero vector.
+  /// it) for NaN/Inf, a zero vector or a component beyond 1e5 uT.
   bool updateMag(const MagSample& mag);
 
   void reset();

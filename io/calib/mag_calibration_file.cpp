@@ -7,6 +7,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSaveFile>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -541,12 +542,20 @@ MagCalibrationFileResult magCalibrationFromIni(const std::string& ini) {
 
 std::string writeTextFileAtomically(const QString& path, const std::string& text) {
   QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly)) {
+  // Unbuffered: a short write (disk full, file size limit) must show here. Buffered, QFileDevice
+  // drops a partial flush silently and commit() then replaced the previous file with a truncated
+  // one (found by tests/reliability/corrupt_files_test.cpp).
+  if (!file.open(QIODevice::WriteOnly | QIODevice::Unbuffered)) {
     return "cannot open " + path.toStdString() + " for writing: " +
            file.errorString().toStdString();
   }
   const auto size = static_cast<qint64>(text.size());
-  if (file.write(text.data(), size) != size) {
+  qint64 written = file.write(text.data(), size);
+  if (written >= 0 && written < size) {
+    // A partial write sets no error; writing the rest fails with the reason (e.g. EFBIG).
+    written += std::max<qint64>(0, file.write(text.data() + written, size - written));
+  }
+  if (written != size) {
     const std::string why = file.errorString().toStdString();
     file.cancelWriting();
     return "cannot write " + path.toStdString() + ": " + why;

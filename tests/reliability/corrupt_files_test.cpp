@@ -9,6 +9,7 @@
 #include <sys/resource.h>
 
 #include <csignal>
+#include <iostream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -92,7 +93,9 @@ TEST(CorruptFiles, FailedWriteOfANewCalibrationLeavesThePreviousFileInUse) {
   }));
   child.readAll();
   ASSERT_EQ(child.wait(), 0);
-  EXPECT_FALSE(child.value("error").empty()) << "the failed write must be reported";
+  const std::string error = child.value("error");
+  EXPECT_NE(error.find("cannot write"), std::string::npos) << "the failed write must be reported";
+  std::cout << "calibration write error: " << error << "\n";
 
   const io::MagCalibrationFileResult now = io::readMagCalibrationJsonFile(path);
   ASSERT_TRUE(now.ok) << now.error;
