@@ -120,9 +120,10 @@ MagCalibrationResult calibrateMagnetometer(std::span<const Eigen::Vector3d> poin
                            static_cast<double>(n), static_cast<double>(kMinPoints)));
   }
   if (!acc_sensor.empty() && acc_sensor.size() != n) {
-    return failure(printf2("%.0f accelerometer samples for %.0f magnetometer points: they must "
-                           "be paired one to one",
-                           static_cast<double>(acc_sensor.size()), static_cast<double>(n)));
+    return failure(
+        printf2("%.0f accelerometer samples for %.0f magnetometer points: they must "
+                "be paired one to one",
+                static_cast<double>(acc_sensor.size()), static_cast<double>(n)));
   }
   std::size_t bad = 0;
   std::size_t first_bad = 0;
@@ -134,9 +135,10 @@ MagCalibrationResult calibrateMagnetometer(std::span<const Eigen::Vector3d> poin
     }
   }
   if (bad > 0) {
-    return failure(printf2("%.0f points contain NaN or infinite values (the first is point "
-                           "%.0f); remove invalid samples before fitting",
-                           static_cast<double>(bad), static_cast<double>(first_bad)));
+    return failure(
+        printf2("%.0f points contain NaN or infinite values (the first is point "
+                "%.0f); remove invalid samples before fitting",
+                static_cast<double>(bad), static_cast<double>(first_bad)));
   }
   // Conditioning on all points is kept for the refits: the origin only has to stay inside the
   // ellipsoid (see quadric_fit.hpp), which dropping a few outliers does not change.
@@ -149,8 +151,7 @@ MagCalibrationResult calibrateMagnetometer(std::span<const Eigen::Vector3d> poin
   MagModel model = params.model;
   std::string reason;
   if (model == MagModel::kAuto) {
-    const QuadricFit sphere =
-        solveQuadric(all_normals, conditioning, MagModel::kOffsetOnly, 0.0);
+    const QuadricFit sphere = solveQuadric(all_normals, conditioning, MagModel::kOffsetOnly, 0.0);
     if (!sphere.ok) {
       return failure(sphere.error);
     }
@@ -158,21 +159,24 @@ MagCalibrationResult calibrateMagnetometer(std::span<const Eigen::Vector3d> poin
     const double dn = static_cast<double>(n);
     if (n >= params.min_points_full && covered >= params.min_coverage_full_percent) {
       model = MagModel::kFull;
-      reason = printf2("auto: %.0f points covering %.0f %% of the sphere (the full 10-parameter "
-                       "fit needs %.0f points and %.0f %%)",
-                       dn, covered, static_cast<double>(params.min_points_full),
-                       params.min_coverage_full_percent);
+      reason = printf2(
+          "auto: %.0f points covering %.0f %% of the sphere (the full 10-parameter "
+          "fit needs %.0f points and %.0f %%)",
+          dn, covered, static_cast<double>(params.min_points_full),
+          params.min_coverage_full_percent);
     } else if (n >= params.min_points_diagonal && covered >= params.min_coverage_diagonal_percent) {
       model = MagModel::kDiagonal;
-      reason = printf2("auto: %.0f points covering %.0f %% of the sphere are too few for the "
-                       "full fit (%.0f %% needed); fitted offset and per-axis scale "
-                       "(7 parameters)",
-                       dn, covered, params.min_coverage_full_percent);
+      reason = printf2(
+          "auto: %.0f points covering %.0f %% of the sphere are too few for the "
+          "full fit (%.0f %% needed); fitted offset and per-axis scale "
+          "(7 parameters)",
+          dn, covered, params.min_coverage_full_percent);
     } else {
       model = MagModel::kOffsetOnly;
-      reason = printf2("auto: %.0f points covering %.0f %% of the sphere are too few for "
-                       "per-axis scales (%.0f %% needed); fitted the offset only (4 parameters)",
-                       dn, covered, params.min_coverage_diagonal_percent);
+      reason = printf2(
+          "auto: %.0f points covering %.0f %% of the sphere are too few for "
+          "per-axis scales (%.0f %% needed); fitted the offset only (4 parameters)",
+          dn, covered, params.min_coverage_diagonal_percent);
     }
   } else {
     reason = std::string("model '") + magModelName(model) + "' chosen by the caller";
@@ -200,19 +204,20 @@ MagCalibrationResult calibrateMagnetometer(std::span<const Eigen::Vector3d> poin
     }
     if (static_cast<double>(n - inliers) > params.max_outlier_fraction * static_cast<double>(n) ||
         inliers < kMinPoints) {
-      return failure(printf2("%.0f of %.0f points (%.0f %%) deviate from the fitted ellipsoid by "
-                             "more than %.1f robust standard deviations: the recording was "
-                             "disturbed; record again away from iron and magnets",
-                             static_cast<double>(n - inliers), static_cast<double>(n),
-                             100.0 * static_cast<double>(n - inliers) / static_cast<double>(n),
-                             params.outlier_threshold_sigma));
+      return failure(
+          printf2("%.0f of %.0f points (%.0f %%) deviate from the fitted ellipsoid by "
+                  "more than %.1f robust standard deviations: the recording was "
+                  "disturbed; record again away from iron and magnets",
+                  static_cast<double>(n - inliers), static_cast<double>(n),
+                  100.0 * static_cast<double>(n - inliers) / static_cast<double>(n),
+                  params.outlier_threshold_sigma));
     }
     if (next == keep) {
       break;
     }
     keep = std::move(next);
-    fit = solveQuadric(removeRejectedPoints(all_normals, points, conditioning, keep),
-                       conditioning, model, params.reference_field_uT);
+    fit = solveQuadric(removeRejectedPoints(all_normals, points, conditioning, keep), conditioning,
+                       model, params.reference_field_uT);
   }
   if (!fit.ok) {
     return failure(fit.error);

@@ -40,9 +40,9 @@ struct MagCalibrationParams {
 
   // Automatic model choice (kAuto). Coverage is the % of the 100 equal-area cells holding at
   // least one point, seen from a first sphere fit's centre.
-  std::size_t min_points_full = 100;      ///< points needed for the 10-parameter fit
-  double min_coverage_full_percent = 50;  ///< % of cells needed for the 10-parameter fit
-  std::size_t min_points_diagonal = 40;   ///< points needed for the 7-parameter fit
+  std::size_t min_points_full = 100;          ///< points needed for the 10-parameter fit
+  double min_coverage_full_percent = 50;      ///< % of cells needed for the 10-parameter fit
+  std::size_t min_points_diagonal = 40;       ///< points needed for the 7-parameter fit
   double min_coverage_diagonal_percent = 25;  ///< % of cells needed for the 7-parameter fit
 
   // Iterative outlier rejection on the radial residual |m_cal| - median.
@@ -51,12 +51,12 @@ struct MagCalibrationParams {
   double max_outlier_fraction = 0.25;    ///< more outliers than this is an error (disturbed data)
 
   // Acceptance thresholds (defaults modelled on MotionCal), all in percent except the field.
-  double max_gaps_percent = 15.0;       ///< % of the 100 cells without any point
-  double max_variance_percent = 4.5;    ///< std/mean of |m_cal|
-  double max_wobble_percent = 4.0;      ///< |mean of cell-averaged m_cal| / field
-  double max_fit_error_percent = 5.0;   ///< RMS of |m_cal| - field, relative to field
-  double min_field_uT = 22.0;           ///< weakest plausible Earth field (uT)
-  double max_field_uT = 67.0;           ///< strongest plausible Earth field (uT)
+  double max_gaps_percent = 15.0;      ///< % of the 100 cells without any point
+  double max_variance_percent = 4.5;   ///< std/mean of |m_cal|
+  double max_wobble_percent = 4.0;     ///< |mean of cell-averaged m_cal| / field
+  double max_fit_error_percent = 5.0;  ///< RMS of |m_cal| - field, relative to field
+  double min_field_uT = 22.0;          ///< weakest plausible Earth field (uT)
+  double max_field_uT = 67.0;          ///< strongest plausible Earth field (uT)
 };
 
 /// The calibration itself: what firmware and the estimators need.
@@ -83,22 +83,22 @@ struct FieldStats {
 constexpr double kNotAvailable = std::numeric_limits<double>::quiet_NaN();
 
 struct MagCalibrationMetrics {
-  std::size_t sample_count = 0;   ///< points given
-  std::size_t inlier_count = 0;   ///< points used by the final fit
-  std::size_t outlier_count = 0;  ///< points rejected as disturbances
-  double field_uT = 0.0;          ///< fitted (or reference) field strength
-  double fit_error_uT = 0.0;      ///< RMS of |m_cal| - field over inliers, uT
-  double fit_error_percent = 0.0; ///< the same relative to the field, %
-  double variance_percent = 0.0;  ///< std/mean of |m_cal| over inliers, %
-  double gaps_percent = 0.0;      ///< % of the 100 cells (calibrated directions) without a point
-  double wobble_percent = 0.0;    ///< |mean of per-cell mean m_cal| / field, %
-  FieldStats raw_field;           ///< |m_raw| of all points (before calibration)
-  FieldStats calibrated_field;    ///< |m_cal| of the inliers (after calibration)
-  double condition_number = 0.0;  ///< of the conditioned normal matrix of the final fit
+  std::size_t sample_count = 0;    ///< points given
+  std::size_t inlier_count = 0;    ///< points used by the final fit
+  std::size_t outlier_count = 0;   ///< points rejected as disturbances
+  double field_uT = 0.0;           ///< fitted (or reference) field strength
+  double fit_error_uT = 0.0;       ///< RMS of |m_cal| - field over inliers, uT
+  double fit_error_percent = 0.0;  ///< the same relative to the field, %
+  double variance_percent = 0.0;   ///< std/mean of |m_cal| over inliers, %
+  double gaps_percent = 0.0;       ///< % of the 100 cells (calibrated directions) without a point
+  double wobble_percent = 0.0;     ///< |mean of per-cell mean m_cal| / field, %
+  FieldStats raw_field;            ///< |m_raw| of all points (before calibration)
+  FieldStats calibrated_field;     ///< |m_cal| of the inliers (after calibration)
+  double condition_number = 0.0;   ///< of the conditioned normal matrix of the final fit
   Eigen::Vector3d hard_iron_sigma_uT = Eigen::Vector3d::Zero();  ///< 1-sigma of b per axis
-  double dip_angle_mean_deg = kNotAvailable;  ///< with accelerometer data only
-  double dip_angle_std_deg = kNotAvailable;   ///< spread of the dip angle, with accel only
-  CellCounts cell_counts{};                   ///< inliers per cell (calibrated directions)
+  double dip_angle_mean_deg = kNotAvailable;                     ///< with accelerometer data only
+  double dip_angle_std_deg = kNotAvailable;  ///< spread of the dip angle, with accel only
+  CellCounts cell_counts{};                  ///< inliers per cell (calibrated directions)
 };
 
 /// Verdict of the acceptance rule; failed_checks says what failed and why, in plain words.

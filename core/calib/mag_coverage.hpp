@@ -21,8 +21,8 @@
 namespace sins::calib {
 
 struct MagCoverageParams {
-  int min_points_per_cell = 1;       ///< a cell counts as covered from this many points
-  double recentre_fraction = 0.02;   ///< rebin when the centre moves by this x radius
+  int min_points_per_cell = 1;      ///< a cell counts as covered from this many points
+  double recentre_fraction = 0.02;  ///< rebin when the centre moves by this x radius
 };
 
 /// Where the centred direction comes from.
@@ -36,7 +36,7 @@ struct MagCoverageState {
   std::size_t rejected_count = 0;          ///< non-finite points refused by addPoint
   Eigen::Vector3d min_uT = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d max_uT = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
-  std::optional<MagCalibration> calibration;              ///< set by setCalibration
+  std::optional<MagCalibration> calibration;                    ///< set by setCalibration
   Eigen::Vector3d binning_centre_uT = Eigen::Vector3d::Zero();  ///< centre the counts use
   CellCounts counts{};
 };

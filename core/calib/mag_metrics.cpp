@@ -117,8 +117,7 @@ MagCalibrationMetrics evaluateMagCalibration(const MagCalibration& calibration,
   return evaluateMagCalibrationOn(calibration, points_uT, {}, acc_sensor);
 }
 
-MagAcceptance judgeMagCalibration(const MagCalibrationMetrics& m,
-                                  const MagCalibrationParams& p) {
+MagAcceptance judgeMagCalibration(const MagCalibrationMetrics& m, const MagCalibrationParams& p) {
   MagAcceptance a;
   if (!(m.gaps_percent < p.max_gaps_percent)) {
     a.failed_checks.push_back(describe(
@@ -127,10 +126,10 @@ MagAcceptance judgeMagCalibration(const MagCalibrationMetrics& m,
         m.gaps_percent, p.max_gaps_percent));
   }
   if (!(m.variance_percent < p.max_variance_percent)) {
-    a.failed_checks.push_back(describe(
-        "variance: the calibrated field strength varies by %.2f %% (limit %.2f %%); keep "
-        "magnets, motors and steel away and record again",
-        m.variance_percent, p.max_variance_percent));
+    a.failed_checks.push_back(
+        describe("variance: the calibrated field strength varies by %.2f %% (limit %.2f %%); keep "
+                 "magnets, motors and steel away and record again",
+                 m.variance_percent, p.max_variance_percent));
   }
   if (!(m.wobble_percent < p.max_wobble_percent)) {
     a.failed_checks.push_back(describe(
@@ -139,10 +138,10 @@ MagAcceptance judgeMagCalibration(const MagCalibrationMetrics& m,
         m.wobble_percent, p.max_wobble_percent));
   }
   if (!(m.fit_error_percent < p.max_fit_error_percent)) {
-    a.failed_checks.push_back(describe(
-        "fit error: the points deviate from the fitted ellipsoid by %.2f %% RMS (limit "
-        "%.2f %%); the data were disturbed or the sensor moved near iron",
-        m.fit_error_percent, p.max_fit_error_percent));
+    a.failed_checks.push_back(
+        describe("fit error: the points deviate from the fitted ellipsoid by %.2f %% RMS (limit "
+                 "%.2f %%); the data were disturbed or the sensor moved near iron",
+                 m.fit_error_percent, p.max_fit_error_percent));
   }
   if (!(m.field_uT >= p.min_field_uT && m.field_uT <= p.max_field_uT)) {
     char buf[320];

@@ -11,7 +11,9 @@ namespace {
 using Mat99 = Eigen::Matrix<double, 9, 9>;
 using Vec9 = Eigen::Matrix<double, 9, 1>;
 
-bool kept(std::span<const std::uint8_t> keep, std::size_t i) { return keep.empty() || keep[i]; }
+bool kept(std::span<const std::uint8_t> keep, std::size_t i) {
+  return keep.empty() || keep[i];
+}
 
 // Columns of the model's design matrix as combinations of the full quadric's 9 columns
 // [x^2 y^2 z^2 2xy 2xz 2yz 2x 2y 2z] (d = -1 moves the constant to the right-hand side).
@@ -81,17 +83,15 @@ namespace {
 // phi of conditioned points, a block at a time, so that S += Phi Phi' runs as one small
 // matrix product (SIMD) instead of 55 scalar updates per point; no full design matrix.
 template <typename Select>
-void accumulateBlocks(std::span<const Eigen::Vector3d> points_uT,
-                      const Conditioning& conditioning, double sign, Select select,
-                      QuadricNormals* normals) {
+void accumulateBlocks(std::span<const Eigen::Vector3d> points_uT, const Conditioning& conditioning,
+                      double sign, Select select, QuadricNormals* normals) {
   constexpr Eigen::Index kBlock = 256;
   Eigen::Matrix<double, 10, kBlock> phi;
   const double inv_scale = 1.0 / conditioning.scale_uT;
   Eigen::Index filled = 0;
   auto flush = [&] {
     if (filled > 0) {
-      normals->S.noalias() +=
-          sign * (phi.leftCols(filled) * phi.leftCols(filled).transpose());
+      normals->S.noalias() += sign * (phi.leftCols(filled) * phi.leftCols(filled).transpose());
       filled = 0;
     }
   };
@@ -121,8 +121,8 @@ QuadricNormals accumulateQuadricNormals(std::span<const Eigen::Vector3d> points_
                                         const Conditioning& conditioning,
                                         std::span<const std::uint8_t> keep) {
   QuadricNormals normals;
-  accumulateBlocks(points_uT, conditioning, 1.0, [&](std::size_t i) { return kept(keep, i); },
-                   &normals);
+  accumulateBlocks(
+      points_uT, conditioning, 1.0, [&](std::size_t i) { return kept(keep, i); }, &normals);
   return normals;
 }
 
@@ -131,8 +131,8 @@ QuadricNormals removeRejectedPoints(const QuadricNormals& all_normals,
                                     const Conditioning& conditioning,
                                     std::span<const std::uint8_t> keep) {
   QuadricNormals normals = all_normals;
-  accumulateBlocks(points_uT, conditioning, -1.0, [&](std::size_t i) { return !keep[i]; },
-                   &normals);
+  accumulateBlocks(
+      points_uT, conditioning, -1.0, [&](std::size_t i) { return !keep[i]; }, &normals);
   return normals;
 }
 
@@ -181,8 +181,9 @@ QuadricFit solveQuadric(const QuadricNormals& normals, const Conditioning& condi
   const int negative = (lam.array() < -tol).count();
   if (positive != 3 && negative != 3) {
     const bool hyperboloid = positive > 0 && negative > 0 && positive + negative == 3;
-    fit.error = std::string("the points do not lie on an ellipsoid: the best-fitting quadric "
-                            "of the ") +
+    fit.error = std::string(
+                    "the points do not lie on an ellipsoid: the best-fitting quadric "
+                    "of the ") +
                 name + " model is " +
                 (hyperboloid ? "a hyperboloid" : "degenerate (a cylinder or paraboloid)") +
                 format(" (eigenvalues %.3g, %.3g, %.3g)", lam(0), lam(1), lam(2)) +
@@ -191,13 +192,13 @@ QuadricFit solveQuadric(const QuadricNormals& normals, const Conditioning& condi
     return fit;
   }
   const Eigen::Vector3d n_vec = sigma.segment<3>(6);
-  const Eigen::Vector3d xc = -eig_m.eigenvectors() *
-                             (eig_m.eigenvalues().cwiseInverse().asDiagonal() *
-                              (eig_m.eigenvectors().transpose() * n_vec));
+  const Eigen::Vector3d xc =
+      -eig_m.eigenvectors() * (eig_m.eigenvalues().cwiseInverse().asDiagonal() *
+                               (eig_m.eigenvectors().transpose() * n_vec));
   const double kk = 1.0 + xc.dot(M * xc);  // (x - xc)' M (x - xc) = kk
   const Eigen::Matrix3d E = M / kk;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig_e(E / (conditioning.scale_uT *
-                                                                  conditioning.scale_uT));
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig_e(
+      E / (conditioning.scale_uT * conditioning.scale_uT));
   const Eigen::Vector3d mu = eig_e.eigenvalues();  // 1 / semi-axis^2, 1/uT^2
   if (!(mu.minCoeff() > 0.0) || !std::isfinite(mu.maxCoeff())) {
     fit.error = std::string("the best-fitting quadric of the ") + name +
@@ -217,9 +218,9 @@ QuadricFit solveQuadric(const QuadricNormals& normals, const Conditioning& condi
 
   // d xc = -M^-1 (dM xc + dn) for each of the 9 coefficients.
   Eigen::Matrix<double, 3, 9> J;
-  const Eigen::Matrix3d M_inv =
-      eig_m.eigenvectors() * eig_m.eigenvalues().cwiseInverse().asDiagonal() *
-      eig_m.eigenvectors().transpose();
+  const Eigen::Matrix3d M_inv = eig_m.eigenvectors() *
+                                eig_m.eigenvalues().cwiseInverse().asDiagonal() *
+                                eig_m.eigenvectors().transpose();
   const int pairs[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
   for (int j = 0; j < 6; ++j) {
     Eigen::Matrix3d dM = Eigen::Matrix3d::Zero();

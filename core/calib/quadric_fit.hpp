@@ -48,9 +48,9 @@ QuadricNormals removeRejectedPoints(const QuadricNormals& all_normals,
 struct QuadricFit {
   bool ok = false;
   std::string error;
-  MagCalibration calibration;           ///< W, b, field (model set)
+  MagCalibration calibration;  ///< W, b, field (model set)
   Eigen::Vector3d hard_iron_sigma_uT = Eigen::Vector3d::Zero();
-  double condition_number = 0.0;        ///< of the model's conditioned normal matrix
+  double condition_number = 0.0;  ///< of the model's conditioned normal matrix
 };
 
 /// Solves one model (not kAuto) from the accumulated normals and recovers the ellipsoid.

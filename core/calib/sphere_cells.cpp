@@ -27,8 +27,8 @@ int sphereCellIndex(const Eigen::Vector3d& direction) {
     return -1;
   }
   const double z = std::clamp(direction.z() / norm, -1.0, 1.0);
-  const int band = std::clamp(static_cast<int>(std::floor((z + 1.0) * 0.5 * kSphereBands)), 0,
-                              kSphereBands - 1);
+  const int band =
+      std::clamp(static_cast<int>(std::floor((z + 1.0) * 0.5 * kSphereBands)), 0, kSphereBands - 1);
   // Sector by a pseudo-angle (monotonic in atan2, no trigonometry per point) compared with
   // the sector boundaries' pseudo-angles: the same sectors as atan2, several times faster.
   static const std::array<double, kSphereSectors - 1> kBoundaries = [] {
@@ -40,8 +40,8 @@ int sphereCellIndex(const Eigen::Vector3d& direction) {
     return b;
   }();
   const double p = pseudoAngle(direction.x(), direction.y());
-  const int sector = static_cast<int>(
-      std::upper_bound(kBoundaries.begin(), kBoundaries.end(), p) - kBoundaries.begin());
+  const int sector = static_cast<int>(std::upper_bound(kBoundaries.begin(), kBoundaries.end(), p) -
+                                      kBoundaries.begin());
   return band * kSphereSectors + sector;
 }
 

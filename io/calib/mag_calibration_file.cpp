@@ -102,9 +102,13 @@ MagCalibrationFileResult finish(MagCalibrationRecord record, std::string errors)
 
 // ---- JSON -----------------------------------------------------------------------------------
 
-QJsonValue jsonNumber(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); }
+QJsonValue jsonNumber(double v) {
+  return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+}
 
-QJsonArray jsonVector(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+QJsonArray jsonVector(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 QJsonObject jsonFieldStats(const calib::FieldStats& s) {
   return {{"mean_uT", s.mean_uT}, {"std_uT", s.std_uT}, {"min_uT", s.min_uT}, {"max_uT", s.max_uT}};
@@ -252,9 +256,11 @@ std::string magCalibrationToJson(const MagCalibrationRecord& rec) {
       {"format_version", kFormatVersion},
       {"model", kModelText},
       {"fit_model", calib::magModelName(cal.model)},
-      {"units",
-       QJsonObject{{"m_raw", "uT"}, {"m_cal", "uT"}, {"hard_iron", "uT"},
-                   {"soft_iron", "dimensionless"}, {"field", "uT"}}},
+      {"units", QJsonObject{{"m_raw", "uT"},
+                            {"m_cal", "uT"},
+                            {"hard_iron", "uT"},
+                            {"soft_iron", "dimensionless"},
+                            {"field", "uT"}}},
       {"sensor", QJsonObject{{"device", "PNI RM3100"},
                              {"frame", "magnetometer sensor frame"},
                              {"axis_order", QJsonArray{"X", "Y", "Z"}},
@@ -275,8 +281,7 @@ std::string magCalibrationToJson(const MagCalibrationRecord& rec) {
 
 MagCalibrationFileResult magCalibrationFromJson(const std::string& json) {
   QJsonParseError parse_error;
-  const QJsonDocument doc =
-      QJsonDocument::fromJson(QByteArray::fromStdString(json), &parse_error);
+  const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(json), &parse_error);
   if (parse_error.error != QJsonParseError::NoError || !doc.isObject()) {
     MagCalibrationFileResult r;
     r.error = "not a JSON object: " + parse_error.errorString().toStdString() + " at byte " +
@@ -391,13 +396,12 @@ std::string magCalibrationToCHeader(const MagCalibrationRecord& rec) {
     << "#define MAG_CAL_RM3100_CYCLE_COUNT " << rec.rm3100_cycle_count << "\n\n"
     << "static const float mag_field_uT = " << cFloatLiteral(cal.field_uT) << ";\n"
     << "static const float mag_hard_iron[3] = {" << cFloatLiteral(cal.hard_iron_uT.x()) << ", "
-    << cFloatLiteral(cal.hard_iron_uT.y()) << ", " << cFloatLiteral(cal.hard_iron_uT.z())
-    << "};\n"
+    << cFloatLiteral(cal.hard_iron_uT.y()) << ", " << cFloatLiteral(cal.hard_iron_uT.z()) << "};\n"
     << "static const float mag_soft_iron[3][3] = {\n";
   for (int i = 0; i < 3; ++i) {
     h << "    {" << cFloatLiteral(cal.soft_iron_W(i, 0)) << ", "
-      << cFloatLiteral(cal.soft_iron_W(i, 1)) << ", " << cFloatLiteral(cal.soft_iron_W(i, 2))
-      << "}" << (i < 2 ? "," : "") << "\n";
+      << cFloatLiteral(cal.soft_iron_W(i, 1)) << ", " << cFloatLiteral(cal.soft_iron_W(i, 2)) << "}"
+      << (i < 2 ? "," : "") << "\n";
   }
   h << "};\n\n#endif /* SINS_MAG_CALIBRATION_H */\n";
   return h.str();
@@ -430,9 +434,9 @@ MagCalibrationFileResult magCalibrationFromCHeader(const std::string& header) {
   const std::size_t cc_at = header.find(cc_key);
   double cc = 0.0;
   if (cc_at == std::string::npos ||
-      !parseDouble(header.substr(cc_at + cc_key.size(),
-                                 header.find('\n', cc_at) - cc_at - cc_key.size()),
-                   &cc) ||
+      !parseDouble(
+          header.substr(cc_at + cc_key.size(), header.find('\n', cc_at) - cc_at - cc_key.size()),
+          &cc) ||
       cc < 1.0 || cc > 65535.0) {
     errors += "MAG_CAL_RM3100_CYCLE_COUNT: missing or not a whole number from 1 to 65535\n";
   } else {
@@ -542,8 +546,8 @@ MagCalibrationFileResult magCalibrationFromIni(const std::string& ini) {
 std::string writeTextFileAtomically(const QString& path, const std::string& text) {
   QSaveFile file(path);
   if (!file.open(QIODevice::WriteOnly)) {
-    return "cannot open " + path.toStdString() + " for writing: " +
-           file.errorString().toStdString();
+    return "cannot open " + path.toStdString() +
+           " for writing: " + file.errorString().toStdString();
   }
   const auto size = static_cast<qint64>(text.size());
   if (file.write(text.data(), size) != size) {

@@ -24,11 +24,13 @@ TEST(CalibDegenerate, TooFewPoints) {
 TEST(CalibDegenerate, NaNAndInfinity) {
   auto pts = test::sphereCloud(test::harshTruth(), 200, 0.015, 2);
   pts[17].y() = std::numeric_limits<double>::quiet_NaN();
-  expectError(calibrateMagnetometer(pts), "1 points contain NaN or infinite values (the first is point 17)");
+  expectError(calibrateMagnetometer(pts),
+              "1 points contain NaN or infinite values (the first is point 17)");
   pts[17].y() = 1.0;
   pts[3].z() = std::numeric_limits<double>::infinity();
   pts[150].x() = -std::numeric_limits<double>::infinity();
-  expectError(calibrateMagnetometer(pts), "2 points contain NaN or infinite values (the first is point 3)");
+  expectError(calibrateMagnetometer(pts),
+              "2 points contain NaN or infinite values (the first is point 3)");
 }
 
 TEST(CalibDegenerate, CoplanarCircle) {

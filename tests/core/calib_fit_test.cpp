@@ -79,7 +79,8 @@ TEST(CalibFit, OffsetOnlyOnSphereGivesIdentityAndRadius) {
   truth.field_uT = 48.0;
   MagCalibrationParams params;
   params.model = MagModel::kOffsetOnly;
-  const MagCalibrationResult r = calibrateMagnetometer(test::sphereCloud(truth, 500, 0.0, 3), params);
+  const MagCalibrationResult r =
+      calibrateMagnetometer(test::sphereCloud(truth, 500, 0.0, 3), params);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.calibration.soft_iron_W, Eigen::Matrix3d::Identity());
   EXPECT_LT((r.calibration.hard_iron_uT - truth.b_uT).norm(), 1e-9);
@@ -185,12 +186,14 @@ TEST(CalibFit, OffsetSigmaMatchesMonteCarloSpread) {
 TEST(CalibFit, AutoLadderFallsBackOnPoorCoverage) {
   const CloudTruth truth = test::harshTruth();
   // ~40 % of the sphere: 7 parameters.
-  const MagCalibrationResult mid = calibrateMagnetometer(test::capCloud(truth, 800, 80.0, kNoise_uT, 1));
+  const MagCalibrationResult mid =
+      calibrateMagnetometer(test::capCloud(truth, 800, 80.0, kNoise_uT, 1));
   ASSERT_TRUE(mid.ok) << mid.error;
   EXPECT_EQ(mid.calibration.model, MagModel::kDiagonal) << mid.model_reason;
   EXPECT_NE(mid.model_reason.find("7 parameters"), std::string::npos) << mid.model_reason;
   // A small cap: offset only.
-  const MagCalibrationResult few = calibrateMagnetometer(test::capCloud(truth, 300, 40.0, kNoise_uT, 2));
+  const MagCalibrationResult few =
+      calibrateMagnetometer(test::capCloud(truth, 300, 40.0, kNoise_uT, 2));
   ASSERT_TRUE(few.ok) << few.error;
   EXPECT_EQ(few.calibration.model, MagModel::kOffsetOnly) << few.model_reason;
   EXPECT_NE(few.model_reason.find("offset only"), std::string::npos) << few.model_reason;

@@ -43,13 +43,14 @@ TEST(CalibSim, CalibrationTumbleMeetsAcceptanceNumbers) {
   ASSERT_TRUE(r.ok) << r.error;
   const double offset_error = (r.calibration.hard_iron_uT - truth.b_uT).norm();
   const double w_error = test::relativeFrobenius(r.calibration.soft_iron_W, truth.W);
-  std::printf("[ metrics  ] sim tumble: %zu points, model %s, offset error %.4f uT (1 sigma "
-              "%.4f), W error %.4f %%, |m| std/mean %.4f %%, gaps %.0f %%, wobble %.2f %%, "
-              "dip %.2f +- %.2f deg, outliers %zu\n",
-              mag.size(), magModelName(r.calibration.model), offset_error,
-              r.metrics.hard_iron_sigma_uT.norm(), 100.0 * w_error, r.metrics.variance_percent,
-              r.metrics.gaps_percent, r.metrics.wobble_percent, r.metrics.dip_angle_mean_deg,
-              r.metrics.dip_angle_std_deg, r.metrics.outlier_count);
+  std::printf(
+      "[ metrics  ] sim tumble: %zu points, model %s, offset error %.4f uT (1 sigma "
+      "%.4f), W error %.4f %%, |m| std/mean %.4f %%, gaps %.0f %%, wobble %.2f %%, "
+      "dip %.2f +- %.2f deg, outliers %zu\n",
+      mag.size(), magModelName(r.calibration.model), offset_error,
+      r.metrics.hard_iron_sigma_uT.norm(), 100.0 * w_error, r.metrics.variance_percent,
+      r.metrics.gaps_percent, r.metrics.wobble_percent, r.metrics.dip_angle_mean_deg,
+      r.metrics.dip_angle_std_deg, r.metrics.outlier_count);
   EXPECT_EQ(r.calibration.model, MagModel::kFull) << r.model_reason;
   EXPECT_LT(offset_error, 0.1);
   EXPECT_LT(w_error, 0.005);

@@ -91,7 +91,7 @@ TEST(CalibFile, JsonFileIsWrittenAtomicallyAndReadBack) {
   ASSERT_EQ(writeMagCalibrationJsonFile(path, rec), "");
   MagCalibrationRecord second = rec;
   second.calibration.field_uT = 47.5;
-  ASSERT_EQ(writeMagCalibrationJsonFile(path, second), "");  // replaces the first
+  ASSERT_EQ(writeMagCalibrationJsonFile(path, second), "");      // replaces the first
   EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files).size(), 1);  // no temporary left behind
   const MagCalibrationFileResult back = readMagCalibrationJsonFile(path);
   ASSERT_TRUE(back.ok) << back.error;
@@ -122,11 +122,11 @@ TEST(CalibFile, JsonErrorsNameEveryMalformedField) {
   json = replaceOnce(json, "\"mean_uT\"", "\"average\"");  // first: metrics.calibrated_field
   const MagCalibrationFileResult r = magCalibrationFromJson(json);
   ASSERT_FALSE(r.ok);
-  for (const char* field : {"hard_iron_uT: must be an array of 3 finite numbers",
-                            "\nfield_uT: must be a finite number",
-                            "metrics.gaps_percent: must be a finite number",
-                            "fit_model: must be one of offset, diagonal, full",
-                            "metrics.calibrated_field.mean_uT: must be a finite number"}) {
+  for (const char* field :
+       {"hard_iron_uT: must be an array of 3 finite numbers", "\nfield_uT: must be a finite number",
+        "metrics.gaps_percent: must be a finite number",
+        "fit_model: must be one of offset, diagonal, full",
+        "metrics.calibrated_field.mean_uT: must be a finite number"}) {
     EXPECT_NE(r.error.find(field), std::string::npos) << field << "\nin:\n" << r.error;
   }
   EXPECT_FALSE(magCalibrationFromJson("{ not json").ok);
@@ -140,8 +140,7 @@ TEST(CalibFile, NonPositiveDefiniteSoftIronIsRefused) {
                         magCalibrationFromIni(magCalibrationToIni(rec)),
                         magCalibrationFromCHeader(magCalibrationToCHeader(rec))}) {
     EXPECT_FALSE(r.ok);
-    EXPECT_NE(r.error.find("soft_iron_W: must be a symmetric positive definite"),
-              std::string::npos)
+    EXPECT_NE(r.error.find("soft_iron_W: must be a symmetric positive definite"), std::string::npos)
         << r.error;
   }
 }
