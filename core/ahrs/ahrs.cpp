@@ -136,7 +136,7 @@ void Ahrs::tryAlign(const ImuSample& imu) {
   if (s.window.isStatic(params_) && mag_ok) {
     align(true);
   } else if (timed_out) {
-    align(false);
+    align(s.window.isStatic(params_));  // static but no magnetometer: 6-D from here on
   } else if (!s.window.isStatic(params_)) {
     s.window.reset();  // moved: start a new window
   }
@@ -201,8 +201,10 @@ void Ahrs::align(bool at_rest) {
   // MEKF: attitude error covariance with tilt and heading parts, expressed in the body frame.
   s.mekf.q_nav_body = q0;
   s.mekf.bias_rad_s = bias;
-  const double tilt2 = params_.mekf_initial_tilt_std_rad * params_.mekf_initial_tilt_std_rad;
-  const double head2 = params_.mekf_initial_heading_std_rad * params_.mekf_initial_heading_std_rad;
+  // A moving start gives rough initial vectors: start with a wider attitude uncertainty.
+  const double k = at_rest ? 1.0 : 10.0;
+  const double tilt2 = std::pow(k * params_.mekf_initial_tilt_std_rad, 2);
+  const double head2 = std::pow(k * params_.mekf_initial_heading_std_rad, 2);
   const Eigen::Matrix3d P_nav =
       tilt2 * Eigen::Matrix3d::Identity() + (head2 - tilt2) * s.up_nav * s.up_nav.transpose();
   const Eigen::Matrix3d C0 = q0.toRotationMatrix();

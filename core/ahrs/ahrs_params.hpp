@@ -99,8 +99,9 @@ struct AhrsParams {
   double mag_heading_noise_rad_rts = 2.7 * kDegToRad;
   /// Gyro white noise at rest for the bias pseudo-measurement, rad/s/sqrt(Hz).
   double rest_gyro_noise_density_rad_s_rthz = 0.05 * kDegToRad;
-  double mekf_initial_tilt_std_rad = 1.0 * kDegToRad;      ///< after alignment, rad
-  double mekf_initial_heading_std_rad = 3.0 * kDegToRad;   ///< after alignment, rad
+  /// Attitude uncertainty after a static alignment, rad (x10 after an alignment timeout).
+  double mekf_initial_tilt_std_rad = 1.0 * kDegToRad;
+  double mekf_initial_heading_std_rad = 3.0 * kDegToRad;
   double mekf_initial_bias_std_rad_s = 0.2 * kDegToRad;    ///< after a static alignment, rad/s
   double mekf_unaligned_bias_std_rad_s = 1.0 * kDegToRad;  ///< after the alignment timeout, rad/s
 };
