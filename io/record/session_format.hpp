@@ -13,6 +13,8 @@
 
 #include <cstdint>
 
+#include "io/wire/sins_wire.h"
+
 namespace sins::io {
 
 inline constexpr char kSessionMagic[8] = {'S', 'I', 'N', 'S', 'R', 'E', 'C', '\0'};
@@ -39,6 +41,9 @@ struct SessionHeader {
   QJsonObject toJson() const;
   static SessionHeader fromJson(const QJsonObject& json);
 };
+
+/// DEVICE_INFO as the JSON object kept in SessionHeader::device_info.
+QJsonObject deviceInfoToJson(const sins_wire_device_info_t& info);
 
 /// A header for a session starting now, filled with this app's name and version.
 SessionHeader makeSessionHeader(const QString& stream_format, const QString& source_description);
