@@ -69,6 +69,8 @@ XYTrackPlot::XYTrackPlot(const QString& title, const QString& x_title, const QSt
   layout->addWidget(view_, 1);
   setMinimumSize(220, 200);
 
+  // Axis labels change the plot area; redraw then so the scale stays equal on both axes.
+  connect(chart_, &QChart::plotAreaChanged, this, [this] { dirty_ = true; });
   timer_.setInterval(33);
   connect(&timer_, &QTimer::timeout, this, &XYTrackPlot::onTimer);
   timer_.start();
