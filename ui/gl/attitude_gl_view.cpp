@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ui/gl/coloured_renderer.hpp"
+#include "ui/gl/overlay_font.hpp"
 
 namespace sins::ui {
 namespace {
@@ -124,9 +125,7 @@ void AttitudeGlView::paintGL() {
   // Labels with QPainter on top of the GL scene.
   QPainter painter(this);
   painter.setRenderHint(QPainter::TextAntialiasing);
-  QFont font = painter.font();
-  font.setPointSizeF(8.5);
-  painter.setFont(font);
+  painter.setFont(glOverlayFont(8.6));
   const auto project = [&](const QVector3D& p) {
     const QVector3D ndc = mvp.map(p);
     return QPointF((ndc.x() + 1.0) * 0.5 * width(), (1.0 - ndc.y()) * 0.5 * height());

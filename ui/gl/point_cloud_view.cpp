@@ -1,5 +1,7 @@
 #include "ui/gl/point_cloud_view.hpp"
 
+#include "ui/gl/overlay_font.hpp"
+
 #include <QColor>
 #include <QMouseEvent>
 #include <QPainter>
@@ -282,9 +284,7 @@ void PointCloudView::paintGL() {
 
   QPainter painter(this);
   painter.setRenderHint(QPainter::TextAntialiasing);
-  QFont font = painter.font();
-  font.setPointSizeF(9.0);
-  painter.setFont(font);
+  painter.setFont(glOverlayFont(9.1));
   painter.setPen(QColor(220, 224, 230));
   const QString head = caption_.isEmpty()
                            ? tr("%1 points  (sensor frame, µT)").arg(points_.size())

@@ -40,7 +40,7 @@ TimeSeriesPlot::TimeSeriesPlot(const QString& title, const QString& y_title, con
   axis_y_->setRange(-1.0, 1.0);
 
   view_ = new QChartView(chart_, this);
-  view_->setRenderHint(QPainter::Antialiasing, true);
+  view_->setRenderHint(QPainter::Antialiasing, false);  // software rendering: 3x cheaper
   view_->setContextMenuPolicy(Qt::NoContextMenu);  // the widget's own menu handles it
   readout_ = new QLabel(this);
   readout_->setTextFormat(Qt::RichText);
@@ -196,13 +196,19 @@ void TimeSeriesPlot::redrawNow() {
   const bool has_data = store_ && !store_->empty();
   const double first = has_data ? store_->firstTime() : 0.0;
   const double last = has_data ? store_->lastTime() : 0.0;
+  // The time axis moves in steps (a twentieth of the window, or +25 % for the whole session):
+  // relaying out axis labels is the most expensive part of a Qt Charts redraw, so it happens a
+  // few times a second while the traces still update at the timer's rate.
   double x0, x1;
   if (window_s_ > 0.0) {
-    x0 = std::max(first, last - window_s_);
-    x1 = x0 + window_s_;
+    const double step = window_s_ / 20.0;
+    x1 = std::max(first + window_s_, std::ceil(last / step) * step);
+    x0 = x1 - window_s_;
   } else {
     x0 = first;
-    x1 = std::max(last, first + 1.0);
+    x1 = axis_t_->max();
+    if (!(x1 >= last) || axis_t_->min() != first || x1 > first + 2.0 * std::max(1.0, last - first))
+      x1 = first + 1.25 * std::max(1.0, last - first);
   }
   const int columns = std::max(50, static_cast<int>(chart_->plotArea().width()));
 
@@ -221,12 +227,20 @@ void TimeSeriesPlot::redrawNow() {
     }
     traces_[k].series->replace(points);
   }
-  axis_t_->setRange(x0, x1);
+  if (axis_t_->min() != x0 || axis_t_->max() != x1)
+    axis_t_->setRange(x0, x1);
   if (auto_y_ && y_lo <= y_hi) {
-    const double mid = 0.5 * (y_lo + y_hi);
-    const double half = 0.5 * std::max(y_hi - y_lo, min_y_span_) * 1.08;
-    axis_y_->setRange(mid - half, mid + half);
-    axis_y_->applyNiceNumbers();
+    // Grow at once, shrink only when the data use less than 40 % of the height (hysteresis
+    // keeps the labels still).
+    const double span = std::max(y_hi - y_lo, min_y_span_);
+    const double current = axis_y_->max() - axis_y_->min();
+    const bool outside = y_lo < axis_y_->min() || y_hi > axis_y_->max();
+    if (outside || span < 0.4 * current) {
+      const double mid = 0.5 * (y_lo + y_hi);
+      const double half = 0.5 * span * 1.15;
+      axis_y_->setRange(mid - half, mid + half);
+      axis_y_->applyNiceNumbers();
+    }
   }
   updateSpans(x0, x1, columns);
   updateReadout();
