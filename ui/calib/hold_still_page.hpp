@@ -15,6 +15,7 @@ class HoldStillPage : public QWizardPage {
  public:
   explicit HoldStillPage(QWidget* parent = nullptr);
   bool isComplete() const override { return result_.still; }
+  bool validatePage() override { return result_.still; }
   void setResult(const StillnessResult& result);
   void setRunning(bool running);
   QString resultText() const;

@@ -21,6 +21,7 @@ class ResultsPage : public QWizardPage {
  public:
   explicit ResultsPage(QWidget* parent = nullptr);
   bool isComplete() const override { return card_.accepted; }
+  bool validatePage() override { return card_.accepted; }
 
   /// `raw` is the captured cloud (the capture page's points) to show beside the calibrated one.
   void setResult(const CalibrationResultCard& card, const MagPointBatch& raw);

@@ -1,14 +1,12 @@
 #include "ui/gl/attitude_gl_view.hpp"
 
 #include <QMouseEvent>
-#include <QPainter>
 #include <QWheelEvent>
 
 #include <cmath>
 #include <vector>
 
 #include "ui/gl/coloured_renderer.hpp"
-#include "ui/gl/overlay_font.hpp"
 
 namespace sins::ui {
 namespace {
@@ -26,6 +24,13 @@ AttitudeGlView::AttitudeGlView(QWidget* parent)
     : QOpenGLWidget(parent), renderer_(std::make_unique<ColouredRenderer>()) {
   setMinimumSize(200, 200);
   camera_.setDistance(7.0f);
+  caption_ = overlay_.addFixed(QColor(40, 40, 40), false);
+  caption_->setText(tr("3-D attitude: no data"));
+  overlay_.addFixed(QColor(100, 100, 100), true)
+      ->setText(tr("body x / y / z: red / green / blue    g: magenta    B: cyan"));
+  label_x_ = overlay_.addFloating(QStringLiteral("x_n"), QColor(90, 95, 100));
+  label_y_ = overlay_.addFloating(QStringLiteral("y_n"), QColor(90, 95, 100));
+  label_z_ = overlay_.addFloating(QStringLiteral("z_n"), QColor(90, 95, 100));
   setToolTip(tr("Drag to orbit, wheel to zoom.\nBody axes: x red, y green, z blue.\n"
                 "Magenta: gravity, cyan: magnetic field (navigation frame)."));
 }
@@ -122,30 +127,23 @@ void AttitudeGlView::paintGL() {
   renderer_->draw(GL_LINES, lines, mvp);
   f->glDisable(GL_DEPTH_TEST);
 
-  // Labels with QPainter on top of the GL scene.
-  QPainter painter(this);
-  painter.setRenderHint(QPainter::TextAntialiasing);
-  painter.setFont(glOverlayFont(8.6));
   const auto project = [&](const QVector3D& p) {
     const QVector3D ndc = mvp.map(p);
     return QPointF((ndc.x() + 1.0) * 0.5 * width(), (1.0 - ndc.y()) * 0.5 * height());
   };
-  painter.setPen(QColor(90, 95, 100));
-  painter.drawText(project(QVector3D(2.8f, 0, 0)), QStringLiteral("x_n"));
-  painter.drawText(project(QVector3D(0, 2.8f, 0)), QStringLiteral("y_n"));
-  painter.drawText(project(QVector3D(0, 0, 2.8f)), QStringLiteral("z_n"));
-  painter.setPen(QColor(40, 40, 40));
-  painter.drawText(QRectF(6, 4, width() - 12, 40), Qt::AlignLeft | Qt::AlignTop,
-                   has_frame_ ? tr("roll %1°  pitch %2°  yaw %3°")
-                                    .arg(roll_deg_, 0, 'f', 1)
-                                    .arg(pitch_deg_, 0, 'f', 1)
-                                    .arg(yaw_deg_, 0, 'f', 1)
-                              : tr("3-D attitude: no data"));
-  painter.setPen(QColor(110, 110, 110));
-  painter.drawText(QRectF(6, 4, width() - 12, height() - 8), Qt::AlignLeft | Qt::AlignBottom,
-                   tr("body x/y/z: red/green/blue   g: magenta   B: cyan"));
-  painter.end();
+  overlay_.placeFloating(label_x_, project(QVector3D(2.85f, 0, 0)));
+  overlay_.placeFloating(label_y_, project(QVector3D(0, 2.85f, 0)));
+  overlay_.placeFloating(label_z_, project(QVector3D(0, 0, 2.85f)));
+  const QString text = has_frame_ ? tr("roll %1°   pitch %2°   yaw %3°")
+                                        .arg(roll_deg_, 0, 'f', 1)
+                                        .arg(pitch_deg_, 0, 'f', 1)
+                                        .arg(yaw_deg_, 0, 'f', 1)
+                                  : tr("3-D attitude: no data");
+  if (caption_->text() != text)
+    caption_->setText(text);
 }
+
+void AttitudeGlView::resizeGL(int, int) { overlay_.layoutFixed(); }
 
 void AttitudeGlView::mousePressEvent(QMouseEvent* event) { last_mouse_ = event->position(); }
 

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "ui/gl/orbit_camera.hpp"
+#include "ui/gl/overlay_labels.hpp"
 #include "ui/model/fusion_frame.hpp"
 
 namespace sins::ui {
@@ -34,6 +35,7 @@ class AttitudeGlView : public QOpenGLWidget {
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
+  void resizeGL(int w, int h) override;
 
  private:
   std::unique_ptr<ColouredRenderer> renderer_;
@@ -45,6 +47,9 @@ class AttitudeGlView : public QOpenGLWidget {
   bool has_frame_ = false;
   QPointF last_mouse_;
   int frames_rendered_ = 0;
+  OverlayLabels overlay_{this};
+  QLabel* caption_ = nullptr;
+  int label_x_ = 0, label_y_ = 0, label_z_ = 0;
 };
 
 }  // namespace sins::ui

@@ -1,10 +1,8 @@
 #include "ui/gl/point_cloud_view.hpp"
 
-#include "ui/gl/overlay_font.hpp"
 
 #include <QColor>
 #include <QMouseEvent>
-#include <QPainter>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -40,6 +38,13 @@ PointCloudView::PointCloudView(QWidget* parent) : QOpenGLWidget(parent) {
   points_.reserve(kCapacity);
   info_.reserve(kCapacity);
   camera_.setDistance(260.0f);
+  caption_label_ = overlay_.addFixed(QColor(225, 228, 235), false);
+  overlay_.addFixed(QColor(160, 165, 175), true)
+      ->setText(tr("x red · y green · z blue · orange arrow: point here next · drag: orbit · "
+                   "wheel: zoom"));
+  label_x_ = overlay_.addFloating(QStringLiteral("+X"), QColor(240, 120, 120));
+  label_y_ = overlay_.addFloating(QStringLiteral("+Y"), QColor(120, 225, 130));
+  label_z_ = overlay_.addFloating(QStringLiteral("+Z"), QColor(130, 170, 255));
   setToolTip(tr("Raw magnetometer points in the sensor frame [µT].\n"
                 "Drag to orbit, wheel to zoom."));
 }
@@ -237,8 +242,8 @@ void PointCloudView::buildOverlay(std::vector<ColouredVertex>& lines,
 
   if (show_coverage_ && !coverage_.cell_centres.empty()) {
     // Cells as discs on a sphere of 1.1 r: dim when empty, green as they fill.
-    const float sphere = 1.1f * r;
-    const float disc = sphere * 0.16f;  // 100 equal-area cells: cap radius ~0.2 rad
+    const float sphere = 1.18f * r;
+    const float disc = sphere * 0.085f;  // small dots: the cloud stays visible through them
     for (std::size_t i = 0; i < coverage_.cell_centres.size(); ++i) {
       const QVector3D u = toVector(coverage_.cell_centres[i]).normalized();
       const float fill = i < coverage_.cell_fill.size() ? std::clamp(coverage_.cell_fill[i], 0.0f, 1.0f) : 0.0f;
@@ -282,32 +287,23 @@ void PointCloudView::paintGL() {
   renderer_.draw(GL_LINES, lines, mvp);
   f->glDisable(GL_DEPTH_TEST);
 
-  QPainter painter(this);
-  painter.setRenderHint(QPainter::TextAntialiasing);
-  painter.setFont(glOverlayFont(9.1));
-  painter.setPen(QColor(220, 224, 230));
   const QString head = caption_.isEmpty()
                            ? tr("%1 points  (sensor frame, µT)").arg(points_.size())
                            : caption_;
-  painter.drawText(QRectF(8, 6, width() - 16, 40), Qt::AlignLeft | Qt::AlignTop, head);
-  painter.setPen(QColor(160, 165, 175));
-  painter.drawText(QRectF(8, 6, width() - 16, height() - 12), Qt::AlignLeft | Qt::AlignBottom,
-                   tr("x red · y green · z blue · orange arrow: point here next · drag: orbit · "
-                      "wheel: zoom"));
+  if (caption_label_->text() != head)
+    caption_label_->setText(head);
   const auto project = [&](const QVector3D& p) {
     const QVector3D ndc = mvp.map(p);
     return QPointF((ndc.x() + 1.0) * 0.5 * width(), (1.0 - ndc.y()) * 0.5 * height());
   };
   const QVector3D c = sphereCentre();
   const float r = sphereRadius();
-  painter.setPen(QColor(230, 110, 110));
-  painter.drawText(project(c + QVector3D(1.35f * r, 0, 0)), QStringLiteral("+X"));
-  painter.setPen(QColor(110, 220, 120));
-  painter.drawText(project(c + QVector3D(0, 1.35f * r, 0)), QStringLiteral("+Y"));
-  painter.setPen(QColor(120, 160, 255));
-  painter.drawText(project(c + QVector3D(0, 0, 1.35f * r)), QStringLiteral("+Z"));
-  painter.end();
+  overlay_.placeFloating(label_x_, project(c + QVector3D(1.4f * r, 0, 0)));
+  overlay_.placeFloating(label_y_, project(c + QVector3D(0, 1.4f * r, 0)));
+  overlay_.placeFloating(label_z_, project(c + QVector3D(0, 0, 1.4f * r)));
 }
+
+void PointCloudView::resizeGL(int, int) { overlay_.layoutFixed(); }
 
 void PointCloudView::mousePressEvent(QMouseEvent* event) { last_mouse_ = event->position(); }
 

@@ -15,6 +15,7 @@
 
 #include "ui/gl/coloured_renderer.hpp"
 #include "ui/gl/orbit_camera.hpp"
+#include "ui/gl/overlay_labels.hpp"
 #include "ui/model/mag_point_batch.hpp"
 
 namespace sins::ui {
@@ -50,6 +51,7 @@ class PointCloudView : public QOpenGLWidget {
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
+  void resizeGL(int w, int h) override;
 
  private:
   struct PointInfo {
@@ -86,6 +88,9 @@ class PointCloudView : public QOpenGLWidget {
   double sum_norm_ = 0.0;
   QPointF last_mouse_;
   int frames_rendered_ = 0;
+  OverlayLabels overlay_{this};
+  QLabel* caption_label_ = nullptr;
+  int label_x_ = 0, label_y_ = 0, label_z_ = 0;
 };
 
 }  // namespace sins::ui
