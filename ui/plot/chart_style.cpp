@@ -58,6 +58,9 @@ void styleCompact(QChart* chart, QValueAxis* x, QValueAxis* y, bool compact) {
     axis->setTickCount(compact ? 3 : 6);
     axis->setMinorTickCount(compact ? 0 : 1);
   }
+  // Small multiples share the time axis of the plot beside them: no labels, just the grid.
+  x->setLabelsVisible(!compact);
+  x->setTitleVisible(!compact);
 }
 
 }  // namespace sins::ui::plot

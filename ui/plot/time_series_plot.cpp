@@ -181,6 +181,7 @@ void TimeSeriesPlot::setReadoutVisible(bool visible) { readout_->setVisible(visi
 void TimeSeriesPlot::setLegendVisible(bool visible) { chart_->legend()->setVisible(visible); }
 
 void TimeSeriesPlot::setCompact(bool compact) {
+  compact_ = compact;
   styleCompact(chart_, axis_t_, axis_y_, compact);
   setMinimumSize(compact ? 120 : 220, compact ? 90 : 140);
 }
@@ -289,8 +290,9 @@ void TimeSeriesPlot::updateReadout() {
   QString text = parts.join(QStringLiteral("&nbsp;&nbsp; "));
   if (!unit_.isEmpty())
     text += QStringLiteral("&nbsp;&nbsp;<span style='color:#666'>%1</span>").arg(unit_.toHtmlEscaped());
-  text += QStringLiteral("&nbsp;&nbsp;<span style='color:#888'>@ t = %1 s</span>")
-              .arg(store_->lastTime(), 0, 'f', 2);
+  if (!compact_)
+    text += QStringLiteral("&nbsp;&nbsp;<span style='color:#888'>@ t = %1 s</span>")
+                .arg(store_->lastTime(), 0, 'f', 2);
   readout_->setText(text);
 }
 

@@ -133,6 +133,7 @@ class TimeSeriesPlot : public QWidget, public ExportTarget {
   double min_y_span_ = 1e-3;
   int readout_decimals_ = 3;
   int redraw_count_ = 0;
+  bool compact_ = false;
   std::vector<float> row_scratch_;
 };
 
