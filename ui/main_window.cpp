@@ -61,10 +61,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connection_tools->setObjectName(QStringLiteral("connectionToolBar"));
   connection_tools->setMovable(false);
   connection_tools->addWidget(connection_bar_);
-  connect(connection_bar_, &ConnectionBar::connectRequested, this, [this](const ConnectionRequest& r) {
-    clearViews();
-    emit connectRequested(r);
-  });
+  connect(connection_bar_, &ConnectionBar::connectRequested, this,
+          [this](const ConnectionRequest& r) {
+            clearViews();
+            emit connectRequested(r);
+          });
   connect(connection_bar_, &ConnectionBar::disconnectRequested, this,
           &MainWindow::disconnectRequested);
   connect(connection_bar_, &ConnectionBar::recordRequested, this, &MainWindow::recordRequested);
@@ -205,7 +206,8 @@ void MainWindow::buildMenus() {
   for (QDockWidget* d : docks_)
     view->addAction(d->toggleViewAction());
   view->addSeparator();
-  view->addAction(tr("Reset layout"), this, [this] { restoreState(default_state_, kLayoutVersion); });
+  view->addAction(tr("Reset layout"), this,
+                  [this] { restoreState(default_state_, kLayoutVersion); });
   QMenu* tools = menuBar()->addMenu(tr("&Tools"));
   tools->addAction(tr("Magnetometer &calibration wizard…"), this,
                    &MainWindow::openCalibrationWizard);
@@ -245,7 +247,9 @@ void MainWindow::onConnectionState(ConnectionState state, const QString& detail)
   connection_bar_->setConnectionState(state, detail);
 }
 
-void MainWindow::setScenarios(const QStringList& names) { connection_bar_->setScenarios(names); }
+void MainWindow::setScenarios(const QStringList& names) {
+  connection_bar_->setScenarios(names);
+}
 
 void MainWindow::openCalibrationWizard() {
   if (!wizard_) {
@@ -257,9 +261,13 @@ void MainWindow::openCalibrationWizard() {
   wizard_->raise();
 }
 
-void MainWindow::showAbout() { showAboutDialog(this); }
+void MainWindow::showAbout() {
+  showAboutDialog(this);
+}
 
-CalibrationWizard* MainWindow::calibrationWizard() const { return wizard_.data(); }
+CalibrationWizard* MainWindow::calibrationWizard() const {
+  return wizard_.data();
+}
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   QSettings settings;

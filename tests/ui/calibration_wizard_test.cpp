@@ -112,7 +112,8 @@ class CalibrationWizardTest : public QObject {
     wizard.onCoverage(coverage(0.6f, "Turn the board so that +Z points down."));
     wizard.onLiveFit(card(true, points).fit, {QStringLiteral("offset 10.0 / -5.0 / 15.0 µT"),
                                               QStringLiteral("residual 0.41 µT")});
-    QCOMPARE(wizard.capturePage()->cueText(), QStringLiteral("Turn the board so that +Z points down."));
+    QCOMPARE(wizard.capturePage()->cueText(),
+             QStringLiteral("Turn the board so that +Z points down."));
     QCOMPARE(wizard.capturePage()->coveragePercent(), 60);
     QCOMPARE(wizard.capturePage()->cloud()->pointCount(), 4000);
     QVERIFY(!wizard.capturePage()->isComplete());
@@ -136,7 +137,8 @@ class CalibrationWizardTest : public QObject {
     QCOMPARE(wizard.currentId(), int(CalibrationWizard::kExportPage));
 
     QSignalSpy export_spy(&wizard, &CalibrationWizard::exportRequested);
-    wizard.exportPage()->requestExport(CalibrationExportFormat::kJson, QStringLiteral("/tmp/c.json"));
+    wizard.exportPage()->requestExport(CalibrationExportFormat::kJson,
+                                       QStringLiteral("/tmp/c.json"));
     QCOMPARE(export_spy.count(), 1);
     QCOMPARE(export_spy.at(0).at(1).toString(), QStringLiteral("/tmp/c.json"));
     wizard.onExportResult(true, QStringLiteral("Saved /tmp/c.json"));

@@ -38,8 +38,7 @@ inline FusionFrame syntheticFrame(double t) {
   const std::array<double, 3> axis{0.2672612419, 0.5345224838, 0.8017837257};  // (1,2,3)/|.|
   const double s = std::sin(angle / 2.0);
   f.q_nav_body = {std::cos(angle / 2.0), axis[0] * s, axis[1] * s, axis[2] * s};
-  const double w = f.q_nav_body[0], x = f.q_nav_body[1], y = f.q_nav_body[2],
-               z = f.q_nav_body[3];
+  const double w = f.q_nav_body[0], x = f.q_nav_body[1], y = f.q_nav_body[2], z = f.q_nav_body[3];
   f.C_nav_body = {1 - 2 * (y * y + z * z), 2 * (x * y - w * z),     2 * (x * z + w * y),
                   2 * (x * y + w * z),     1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
                   2 * (x * z - w * y),     2 * (y * z + w * x),     1 - 2 * (x * x + y * y)};
@@ -63,8 +62,8 @@ inline FusionFrame syntheticFrame(double t) {
   const double mag_phase = std::fmod(t, 3.0);
   f.mag_gate = mag_phase > 2.7 ? GateState::kRejectedMagnitude
                                : (mag_phase > 2.5 ? GateState::kRejectedDip : GateState::kUsed);
-  f.acc_gate = f.zupt_active || std::fmod(t, 5.0) < 4.0 ? GateState::kUsed
-                                                        : GateState::kRejectedMagnitude;
+  f.acc_gate =
+      f.zupt_active || std::fmod(t, 5.0) < 4.0 ? GateState::kUsed : GateState::kRejectedMagnitude;
   f.gravity_nav_m_s2 = {0.0, 0.0, -9.80665};
   f.mag_nav_uT = {0.0, 20.0, -43.0};
   return f;

@@ -20,8 +20,8 @@ class PlotDecimationTest : public QObject {
     v[31234] = 9.0;   // positive spike
     v[77777] = -7.0;  // negative spike
     const auto out = decimateMinMax(
-        0, t.size(), [&](std::size_t i) { return t[i]; }, [&](std::size_t i) { return v[i]; },
-        0.0, 100.0, 500);
+        0, t.size(), [&](std::size_t i) { return t[i]; }, [&](std::size_t i) { return v[i]; }, 0.0,
+        100.0, 500);
     QVERIFY(out.size() <= 4 * 500);
     QVERIFY(out.size() >= 500);
     double hi = -1e9, lo = 1e9;
@@ -42,8 +42,8 @@ class PlotDecimationTest : public QObject {
     const std::vector<double> t{0, 1, 2, 3};
     const std::vector<double> v{1, std::nan(""), 3, 4};
     const auto out = decimateMinMax(
-        0, t.size(), [&](std::size_t i) { return t[i]; }, [&](std::size_t i) { return v[i]; },
-        0.0, 3.0, 100);
+        0, t.size(), [&](std::size_t i) { return t[i]; }, [&](std::size_t i) { return v[i]; }, 0.0,
+        3.0, 100);
     QCOMPARE(out.size(), std::size_t(3));
     QCOMPARE(out[1].v, 3.0);
   }

@@ -59,7 +59,8 @@ int nonBackgroundPixels(const QImage& image, const QColor& background) {
     for (int x = 0; x < image.width(); ++x) {
       const QColor c = image.pixelColor(x, y);
       if (std::abs(c.red() - background.red()) + std::abs(c.green() - background.green()) +
-              std::abs(c.blue() - background.blue()) > 30)
+              std::abs(c.blue() - background.blue()) >
+          30)
         ++count;
     }
   return count;
@@ -78,7 +79,8 @@ class PointCloudGlTest : public QObject {
     view.show();
     QVERIFY(QTest::qWaitForWindowExposed(&view));
     QVERIFY(view.context() && view.context()->isValid());
-    qInfo("GL: %s | %s", reinterpret_cast<const char*>(view.context()->functions()->glGetString(GL_RENDERER)),
+    qInfo("GL: %s | %s",
+          reinterpret_cast<const char*>(view.context()->functions()->glGetString(GL_RENDERER)),
           reinterpret_cast<const char*>(view.context()->functions()->glGetString(GL_VERSION)));
     const QImage empty = view.grabFramebuffer();
     const int empty_pixels = nonBackgroundPixels(empty, view.backgroundColour());
@@ -111,8 +113,8 @@ class PointCloudGlTest : public QObject {
       QVERIFY(swapped.wait(2000));
     }
     const double seconds = clock.nsecsElapsed() * 1e-9;
-    qInfo("point cloud, 50000 points, 800x600: %.1f frames/s (%.1f ms per frame)",
-          frames / seconds, 1000.0 * seconds / frames);
+    qInfo("point cloud, 50000 points, 800x600: %.1f frames/s (%.1f ms per frame)", frames / seconds,
+          1000.0 * seconds / frames);
     QVERIFY(view.framesRendered() >= frames);
   }
 

@@ -42,9 +42,13 @@ CalibrationWizard::CalibrationWizard(QWidget* parent) : QWizard(parent) {
   connect(export_, &ExportPage::applyRequested, this, &CalibrationWizard::applyRequested);
 }
 
-CalibrationCaptureSettings CalibrationWizard::captureSettings() const { return source_->settings(); }
+CalibrationCaptureSettings CalibrationWizard::captureSettings() const {
+  return source_->settings();
+}
 
-void CalibrationWizard::onStillnessResult(const StillnessResult& result) { hold_->setResult(result); }
+void CalibrationWizard::onStillnessResult(const StillnessResult& result) {
+  hold_->setResult(result);
+}
 
 void CalibrationWizard::onMagPoints(const MagPointBatch& batch) {
   capture_->appendPoints(batch);
@@ -59,13 +63,17 @@ void CalibrationWizard::onMagPoints(const MagPointBatch& batch) {
   }
 }
 
-void CalibrationWizard::onCoverage(const CoverageState& coverage) { capture_->setCoverage(coverage); }
+void CalibrationWizard::onCoverage(const CoverageState& coverage) {
+  capture_->setCoverage(coverage);
+}
 
 void CalibrationWizard::onLiveFit(const EllipsoidFit& fit, const QStringList& metric_lines) {
   capture_->setLiveFit(fit, metric_lines);
 }
 
-void CalibrationWizard::onCaptureFinished(const QString& why) { capture_->setFinished(why); }
+void CalibrationWizard::onCaptureFinished(const QString& why) {
+  capture_->setFinished(why);
+}
 
 void CalibrationWizard::onResult(const CalibrationResultCard& card) {
   results_->setResult(card, captured_);

@@ -107,7 +107,9 @@ void CapturePage::reset() {
   emit completeChanged();
 }
 
-void CapturePage::appendPoints(const MagPointBatch& batch) { cloud_->appendPoints(batch); }
+void CapturePage::appendPoints(const MagPointBatch& batch) {
+  cloud_->appendPoints(batch);
+}
 
 void CapturePage::setCoverage(const CoverageState& c) {
   cloud_->setCoverage(c);
@@ -117,8 +119,9 @@ void CapturePage::setCoverage(const CoverageState& c) {
     cue_->setText(QString::fromStdString(c.next_sentence));
   disturbance_->setVisible(c.disturbance);
   if (c.disturbance)
-    disturbance_->setText(tr("⚠ The field magnitude jumped (a magnet, steel or a motor nearby?). "
-                             "Those points are excluded; move away from the disturbance."));
+    disturbance_->setText(
+        tr("⚠ The field magnitude jumped (a magnet, steel or a motor nearby?). "
+           "Those points are excluded; move away from the disturbance."));
 }
 
 void CapturePage::setLiveFit(const EllipsoidFit& fit, const QStringList& lines) {
@@ -136,8 +139,12 @@ void CapturePage::setFinished(const QString& why) {
   emit completeChanged();
 }
 
-QString CapturePage::cueText() const { return cue_->text(); }
+QString CapturePage::cueText() const {
+  return cue_->text();
+}
 
-int CapturePage::coveragePercent() const { return coverage_->value(); }
+int CapturePage::coveragePercent() const {
+  return coverage_->value();
+}
 
 }  // namespace sins::ui

@@ -5,9 +5,9 @@
 namespace sins::ui {
 
 struct CalibrationCaptureSettings {
-  int rm3100_cycle_count = 200;      ///< RM3100 cycle count (50..400): resolution vs rate
-  double expected_field_uT = 0.0;    ///< local field magnitude if known (0 = unknown)
-  double hold_still_s = 3.0;         ///< length of the hold-still step
+  int rm3100_cycle_count = 200;    ///< RM3100 cycle count (50..400): resolution vs rate
+  double expected_field_uT = 0.0;  ///< local field magnitude if known (0 = unknown)
+  double hold_still_s = 3.0;       ///< length of the hold-still step
   bool operator==(const CalibrationCaptureSettings&) const = default;
 };
 

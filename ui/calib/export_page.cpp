@@ -65,9 +65,10 @@ void ExportPage::requestExport(CalibrationExportFormat format, const QString& gi
   if (path.isEmpty()) {
     QSettings settings;
     const QString folder = settings.value(QStringLiteral("calibration/exportFolder")).toString();
-    path = QFileDialog::getSaveFileName(this, tr("Save the calibration"),
-                                        folder + QLatin1Char('/') + QString::fromLatin1(info.file_name),
-                                        QString::fromLatin1(info.filter));
+    path = QFileDialog::getSaveFileName(
+        this, tr("Save the calibration"),
+        folder + QLatin1Char('/') + QString::fromLatin1(info.file_name),
+        QString::fromLatin1(info.filter));
     if (path.isEmpty())
       return;
     settings.setValue(QStringLiteral("calibration/exportFolder"), QFileInfo(path).absolutePath());
@@ -81,6 +82,8 @@ void ExportPage::setExportResult(bool ok, const QString& message) {
                             message.toHtmlEscaped()));
 }
 
-QString ExportPage::statusText() const { return status_->text(); }
+QString ExportPage::statusText() const {
+  return status_->text();
+}
 
 }  // namespace sins::ui

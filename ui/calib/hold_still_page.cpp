@@ -50,26 +50,27 @@ void HoldStillPage::setResult(const StillnessResult& r) {
                        .arg(colour, message.toHtmlEscaped()));
   constexpr double kRadToDeg = 57.295779513082320876798;
   const double g = 9.80665;
-  table_->setText(
-      tr("<table cellspacing='6'>"
-         "<tr><td>Duration</td><td align='right'>%1 s</td></tr>"
-         "<tr><td>Gyro bias x / y / z</td><td align='right'>%2 / %3 / %4 °/s</td></tr>"
-         "<tr><td>|a|</td><td align='right'>%5 m/s² (%6 g)</td></tr>"
-         "<tr><td>Gyro noise (1σ)</td><td align='right'>%7 °/s</td></tr>"
-         "<tr><td>Accel noise (1σ)</td><td align='right'>%8 m/s²</td></tr>"
-         "<tr><td>Mag noise (1σ)</td><td align='right'>%9 µT</td></tr></table>")
-          .arg(r.duration_s, 0, 'f', 1)
-          .arg(r.gyro_bias_body_rad_s[0] * kRadToDeg, 0, 'f', 3)
-          .arg(r.gyro_bias_body_rad_s[1] * kRadToDeg, 0, 'f', 3)
-          .arg(r.gyro_bias_body_rad_s[2] * kRadToDeg, 0, 'f', 3)
-          .arg(r.acc_norm_m_s2, 0, 'f', 3)
-          .arg(r.acc_norm_m_s2 / g, 0, 'f', 4)
-          .arg(r.gyro_noise_rad_s * kRadToDeg, 0, 'f', 4)
-          .arg(r.acc_noise_m_s2, 0, 'f', 4)
-          .arg(r.mag_noise_uT, 0, 'f', 3));
+  table_->setText(tr("<table cellspacing='6'>"
+                     "<tr><td>Duration</td><td align='right'>%1 s</td></tr>"
+                     "<tr><td>Gyro bias x / y / z</td><td align='right'>%2 / %3 / %4 °/s</td></tr>"
+                     "<tr><td>|a|</td><td align='right'>%5 m/s² (%6 g)</td></tr>"
+                     "<tr><td>Gyro noise (1σ)</td><td align='right'>%7 °/s</td></tr>"
+                     "<tr><td>Accel noise (1σ)</td><td align='right'>%8 m/s²</td></tr>"
+                     "<tr><td>Mag noise (1σ)</td><td align='right'>%9 µT</td></tr></table>")
+                      .arg(r.duration_s, 0, 'f', 1)
+                      .arg(r.gyro_bias_body_rad_s[0] * kRadToDeg, 0, 'f', 3)
+                      .arg(r.gyro_bias_body_rad_s[1] * kRadToDeg, 0, 'f', 3)
+                      .arg(r.gyro_bias_body_rad_s[2] * kRadToDeg, 0, 'f', 3)
+                      .arg(r.acc_norm_m_s2, 0, 'f', 3)
+                      .arg(r.acc_norm_m_s2 / g, 0, 'f', 4)
+                      .arg(r.gyro_noise_rad_s * kRadToDeg, 0, 'f', 4)
+                      .arg(r.acc_noise_m_s2, 0, 'f', 4)
+                      .arg(r.mag_noise_uT, 0, 'f', 3));
   emit completeChanged();
 }
 
-QString HoldStillPage::resultText() const { return status_->text(); }
+QString HoldStillPage::resultText() const {
+  return status_->text();
+}
 
 }  // namespace sins::ui

@@ -13,8 +13,9 @@ namespace sins::ui {
 
 ResultsPage::ResultsPage(QWidget* parent) : QWizardPage(parent) {
   setTitle(tr("4. Result"));
-  setSubTitle(tr("Each check passes or fails with the reason; only an accepted calibration can "
-                 "be exported."));
+  setSubTitle(
+      tr("Each check passes or fails with the reason; only an accepted calibration can "
+         "be exported."));
   summary_ = new QLabel(this);
   summary_->setObjectName(QStringLiteral("resultSummary"));
   summary_->setWordWrap(true);
@@ -24,7 +25,8 @@ ResultsPage::ResultsPage(QWidget* parent) : QWizardPage(parent) {
   summary_->setFont(big);
   table_ = new QTableWidget(0, 5, this);
   table_->setObjectName(QStringLiteral("checksTable"));
-  table_->setHorizontalHeaderLabels({tr("Check"), tr("Value"), tr("Limit"), tr("Result"), tr("Why")});
+  table_->setHorizontalHeaderLabels(
+      {tr("Check"), tr("Value"), tr("Limit"), tr("Result"), tr("Why")});
   table_->horizontalHeader()->setSectionResizeMode(4, QHeaderView::Stretch);
   table_->verticalHeader()->setVisible(false);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -91,14 +93,16 @@ void ResultsPage::setResult(const CalibrationResultCard& card, const MagPointBat
   calibrated_->fitView();
 
   magnitude_->clear();
-  const std::size_t n = std::min({card.t_s.size(), card.magnitude_raw_uT.size(),
-                                  card.magnitude_calibrated_uT.size()});
+  const std::size_t n = std::min(
+      {card.t_s.size(), card.magnitude_raw_uT.size(), card.magnitude_calibrated_uT.size()});
   for (std::size_t i = 0; i < n; ++i)
     magnitude_->appendRow(card.t_s[i], {card.magnitude_raw_uT[i], card.magnitude_calibrated_uT[i]});
   magnitude_->redrawNow();
   emit completeChanged();
 }
 
-QString ResultsPage::summaryText() const { return summary_->text(); }
+QString ResultsPage::summaryText() const {
+  return summary_->text();
+}
 
 }  // namespace sins::ui

@@ -23,8 +23,9 @@ SourcePage::SourcePage(QWidget* parent) : QWizardPage(parent) {
   expected_field_->setDecimals(1);
   expected_field_->setSuffix(QStringLiteral(" µT"));
   expected_field_->setSpecialValueText(tr("unknown"));
-  expected_field_->setToolTip(tr("Local field magnitude (e.g. from a geomagnetic model); "
-                                 "leave 'unknown' to scale to the fitted radius"));
+  expected_field_->setToolTip(
+      tr("Local field magnitude (e.g. from a geomagnetic model); "
+         "leave 'unknown' to scale to the fitted radius"));
   hold_ = new QDoubleSpinBox(this);
   hold_->setRange(1.0, 30.0);
   hold_->setValue(3.0);

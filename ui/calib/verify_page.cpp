@@ -13,8 +13,9 @@ namespace sins::ui {
 
 VerifyPage::VerifyPage(QWidget* parent) : QWizardPage(parent) {
   setTitle(tr("5. Verify (optional)"));
-  setSubTitle(tr("Turn the board again with the new calibration applied: |m| should stay "
-                 "constant whatever the orientation."));
+  setSubTitle(
+      tr("Turn the board again with the new calibration applied: |m| should stay "
+         "constant whatever the orientation."));
   start_ = new QPushButton(tr("Start verification"), this);
   auto* stop = new QPushButton(tr("Stop"), this);
   plot_ = new plot::TimeSeriesPlot(tr("Calibrated field magnitude"), tr("|m| [µT]"),
@@ -54,6 +55,8 @@ void VerifyPage::appendMagnitude(double t_s, double magnitude_uT) {
                          .arg(n_));
 }
 
-QString VerifyPage::spreadText() const { return spread_->text(); }
+QString VerifyPage::spreadText() const {
+  return spread_->text();
+}
 
 }  // namespace sins::ui

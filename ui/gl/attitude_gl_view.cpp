@@ -31,8 +31,9 @@ AttitudeGlView::AttitudeGlView(QWidget* parent)
   label_x_ = overlay_.addFloating(QStringLiteral("x_n"), QColor(90, 95, 100));
   label_y_ = overlay_.addFloating(QStringLiteral("y_n"), QColor(90, 95, 100));
   label_z_ = overlay_.addFloating(QStringLiteral("z_n"), QColor(90, 95, 100));
-  setToolTip(tr("Drag to orbit, wheel to zoom.\nBody axes: x red, y green, z blue.\n"
-                "Magenta: gravity, cyan: magnetic field (navigation frame)."));
+  setToolTip(
+      tr("Drag to orbit, wheel to zoom.\nBody axes: x red, y green, z blue.\n"
+         "Magenta: gravity, cyan: magnetic field (navigation frame)."));
 }
 
 AttitudeGlView::~AttitudeGlView() {
@@ -41,7 +42,9 @@ AttitudeGlView::~AttitudeGlView() {
   doneCurrent();
 }
 
-bool AttitudeGlView::rendererValid() const { return renderer_ && renderer_->isValid(); }
+bool AttitudeGlView::rendererValid() const {
+  return renderer_ && renderer_->isValid();
+}
 
 void AttitudeGlView::setAttitude(const FusionFrame& frame) {
   C_nav_body_ = frame.C_nav_body;
@@ -59,7 +62,9 @@ void AttitudeGlView::setNedFrame(bool ned) {
   update();
 }
 
-void AttitudeGlView::initializeGL() { renderer_->initialize(); }
+void AttitudeGlView::initializeGL() {
+  renderer_->initialize();
+}
 
 void AttitudeGlView::paintGL() {
   ++frames_rendered_;
@@ -67,8 +72,8 @@ void AttitudeGlView::paintGL() {
   f->glClearColor(0.97f, 0.975f, 0.98f, 1.0f);
   f->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   f->glEnable(GL_DEPTH_TEST);
-  const QMatrix4x4 mvp = camera_.projection(float(width()) / float(std::max(1, height()))) *
-                         camera_.view();
+  const QMatrix4x4 mvp =
+      camera_.projection(float(width()) / float(std::max(1, height()))) * camera_.view();
 
   // Body-to-nav rotation as a 4x4 model matrix (C_b^n is row-major).
   const auto& c = C_nav_body_;
@@ -143,9 +148,13 @@ void AttitudeGlView::paintGL() {
     caption_->setText(text);
 }
 
-void AttitudeGlView::resizeGL(int, int) { overlay_.layoutFixed(); }
+void AttitudeGlView::resizeGL(int, int) {
+  overlay_.layoutFixed();
+}
 
-void AttitudeGlView::mousePressEvent(QMouseEvent* event) { last_mouse_ = event->position(); }
+void AttitudeGlView::mousePressEvent(QMouseEvent* event) {
+  last_mouse_ = event->position();
+}
 
 void AttitudeGlView::mouseMoveEvent(QMouseEvent* event) {
   if (event->buttons() & Qt::LeftButton) {

@@ -1,6 +1,5 @@
 #include "ui/gl/point_cloud_view.hpp"
 
-
 #include <QColor>
 #include <QMouseEvent>
 #include <QWheelEvent>
@@ -11,9 +10,13 @@
 namespace sins::ui {
 namespace {
 
-QVector3D toVector(const std::array<float, 3>& p) { return QVector3D(p[0], p[1], p[2]); }
+QVector3D toVector(const std::array<float, 3>& p) {
+  return QVector3D(p[0], p[1], p[2]);
+}
 
-QVector3D rgb(const QColor& c) { return QVector3D(float(c.redF()), float(c.greenF()), float(c.blueF())); }
+QVector3D rgb(const QColor& c) {
+  return QVector3D(float(c.redF()), float(c.greenF()), float(c.blueF()));
+}
 
 // Distinct hues for neighbouring cell indices (golden-ratio steps around the colour wheel).
 QVector3D cellColour(int cell) {
@@ -45,8 +48,9 @@ PointCloudView::PointCloudView(QWidget* parent) : QOpenGLWidget(parent) {
   label_x_ = overlay_.addFloating(QStringLiteral("+X"), QColor(240, 120, 120));
   label_y_ = overlay_.addFloating(QStringLiteral("+Y"), QColor(120, 225, 130));
   label_z_ = overlay_.addFloating(QStringLiteral("+Z"), QColor(130, 170, 255));
-  setToolTip(tr("Raw magnetometer points in the sensor frame [µT].\n"
-                "Drag to orbit, wheel to zoom."));
+  setToolTip(
+      tr("Raw magnetometer points in the sensor frame [µT].\n"
+         "Drag to orbit, wheel to zoom."));
 }
 
 PointCloudView::~PointCloudView() {
@@ -65,7 +69,8 @@ void PointCloudView::initializeGL() {
   upload_all_ = true;
 }
 
-ColouredVertex PointCloudView::colourOf(const std::array<float, 3>& p, const PointInfo& info) const {
+ColouredVertex PointCloudView::colourOf(const std::array<float, 3>& p,
+                                        const PointInfo& info) const {
   QVector3D c;
   if (info.excluded)
     c = QVector3D(0.45f, 0.45f, 0.45f);
@@ -218,7 +223,8 @@ void PointCloudView::buildOverlay(std::vector<ColouredVertex>& lines,
     const auto& m = fit_.shape;
     const QVector3D centre = toVector(fit_.centre_uT);
     const auto onEllipsoid = [&](float lat, float lon) {
-      const QVector3D u(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
+      const QVector3D u(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon),
+                        std::sin(lat));
       return centre + QVector3D(m[0] * u.x() + m[1] * u.y() + m[2] * u.z(),
                                 m[3] * u.x() + m[4] * u.y() + m[5] * u.z(),
                                 m[6] * u.x() + m[7] * u.y() + m[8] * u.z());
@@ -246,9 +252,10 @@ void PointCloudView::buildOverlay(std::vector<ColouredVertex>& lines,
     const float disc = sphere * 0.085f;  // small dots: the cloud stays visible through them
     for (std::size_t i = 0; i < coverage_.cell_centres.size(); ++i) {
       const QVector3D u = toVector(coverage_.cell_centres[i]).normalized();
-      const float fill = i < coverage_.cell_fill.size() ? std::clamp(coverage_.cell_fill[i], 0.0f, 1.0f) : 0.0f;
-      const QVector3D colour = QVector3D(0.28f, 0.3f, 0.34f) * (1.0f - fill) +
-                               QVector3D(0.2f, 0.85f, 0.35f) * fill;
+      const float fill =
+          i < coverage_.cell_fill.size() ? std::clamp(coverage_.cell_fill[i], 0.0f, 1.0f) : 0.0f;
+      const QVector3D colour =
+          QVector3D(0.28f, 0.3f, 0.34f) * (1.0f - fill) + QVector3D(0.2f, 0.85f, 0.35f) * fill;
       const QVector3D helper = std::abs(u.z()) < 0.9f ? QVector3D(0, 0, 1) : QVector3D(1, 0, 0);
       const QVector3D s = QVector3D::crossProduct(u, helper).normalized();
       const QVector3D t = QVector3D::crossProduct(u, s);
@@ -287,9 +294,8 @@ void PointCloudView::paintGL() {
   renderer_.draw(GL_LINES, lines, mvp);
   f->glDisable(GL_DEPTH_TEST);
 
-  const QString head = caption_.isEmpty()
-                           ? tr("%1 points  (sensor frame, µT)").arg(points_.size())
-                           : caption_;
+  const QString head =
+      caption_.isEmpty() ? tr("%1 points  (sensor frame, µT)").arg(points_.size()) : caption_;
   if (caption_label_->text() != head)
     caption_label_->setText(head);
   const auto project = [&](const QVector3D& p) {
@@ -303,9 +309,13 @@ void PointCloudView::paintGL() {
   overlay_.placeFloating(label_z_, project(c + QVector3D(0, 0, 1.4f * r)));
 }
 
-void PointCloudView::resizeGL(int, int) { overlay_.layoutFixed(); }
+void PointCloudView::resizeGL(int, int) {
+  overlay_.layoutFixed();
+}
 
-void PointCloudView::mousePressEvent(QMouseEvent* event) { last_mouse_ = event->position(); }
+void PointCloudView::mousePressEvent(QMouseEvent* event) {
+  last_mouse_ = event->position();
+}
 
 void PointCloudView::mouseMoveEvent(QMouseEvent* event) {
   if (event->buttons() & Qt::LeftButton) {

@@ -73,7 +73,7 @@ class PointCloudView : public QOpenGLWidget {
   // CPU mirror (ring, same indexing as the VBO) so colours can change without the source.
   std::vector<ColouredVertex> points_;
   std::vector<PointInfo> info_;
-  std::size_t ring_next_ = 0;        // next slot once the ring is full
+  std::size_t ring_next_ = 0;                    // next slot once the ring is full
   std::size_t dirty_begin_ = 0, dirty_end_ = 0;  // slots to upload, [begin, end)
   bool upload_all_ = false;
   double first_t_ = 0.0;

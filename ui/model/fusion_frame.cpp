@@ -4,23 +4,34 @@ namespace sins::ui {
 
 const char* gateStateText(GateState state) {
   switch (state) {
-    case GateState::kNotAvailable: return "no sample";
-    case GateState::kUsed: return "used";
-    case GateState::kRejectedMagnitude: return "rejected: magnitude";
-    case GateState::kRejectedDip: return "rejected: dip angle";
-    case GateState::kRejectedInnovation: return "rejected: innovation";
-    case GateState::kRejectedRecovering: return "held off: recovering";
+    case GateState::kNotAvailable:
+      return "no sample";
+    case GateState::kUsed:
+      return "used";
+    case GateState::kRejectedMagnitude:
+      return "rejected: magnitude";
+    case GateState::kRejectedDip:
+      return "rejected: dip angle";
+    case GateState::kRejectedInnovation:
+      return "rejected: innovation";
+    case GateState::kRejectedRecovering:
+      return "held off: recovering";
   }
   return "unknown";
 }
 
 const char* zuptRuleText(ZuptRule rule) {
   switch (rule) {
-    case ZuptRule::kNone: return "moving";
-    case ZuptRule::kAccMagnitude: return "|a| = g";
-    case ZuptRule::kGyroNorm: return "|omega| small";
-    case ZuptRule::kAccVariance: return "low acc variance";
-    case ZuptRule::kCombined: return "combined";
+    case ZuptRule::kNone:
+      return "moving";
+    case ZuptRule::kAccMagnitude:
+      return "|a| = g";
+    case ZuptRule::kGyroNorm:
+      return "|omega| small";
+    case ZuptRule::kAccVariance:
+      return "low acc variance";
+    case ZuptRule::kCombined:
+      return "combined";
   }
   return "unknown";
 }

@@ -35,7 +35,7 @@ struct FusionFrame {
   // Attitude (AHRS).
   std::array<double, 4> q_nav_body{1.0, 0.0, 0.0, 0.0};  ///< Hamilton, [w x y z], body -> nav
   std::array<double, 9> C_nav_body{1, 0, 0, 0, 1, 0, 0, 0, 1};  ///< row-major C_b^n
-  double roll_rad = 0.0;   ///< Z-Y-X Euler angles
+  double roll_rad = 0.0;                                        ///< Z-Y-X Euler angles
   double pitch_rad = 0.0;
   double yaw_rad = 0.0;
   std::array<double, 3> gyro_bias_body_rad_s{0.0, 0.0, 0.0};

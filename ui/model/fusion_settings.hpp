@@ -6,7 +6,7 @@
 
 namespace sins::ui {
 
-enum class AhrsMode { kSeed, kMekf };       ///< the article's seed filter, or a multiplicative EKF
+enum class AhrsMode { kSeed, kMekf };  ///< the article's seed filter, or a multiplicative EKF
 enum class NavFrameChoice { kInitial, kEnu, kNed };  ///< frame the body is tracked in
 enum class ZuptDetector { kAccMagnitude, kGyroNorm, kAccVariance, kCombined };
 

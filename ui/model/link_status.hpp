@@ -18,8 +18,8 @@ enum class ConnectionState {
 struct LinkStatus {
   double imu_rate_hz = 0.0;
   double mag_rate_hz = 0.0;
-  long long lost_samples = 0;   ///< gaps in the device's data counter
-  long long crc_errors = 0;     ///< frames dropped by the wire decoder
+  long long lost_samples = 0;       ///< gaps in the device's data counter
+  long long crc_errors = 0;         ///< frames dropped by the wire decoder
   double worker_cpu_percent = 0.0;  ///< CPU time of the worker thread / wall time
   bool recording = false;
   QString detail;  ///< free text, e.g. "replay 12.3 / 60.0 s"

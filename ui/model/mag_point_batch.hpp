@@ -13,29 +13,29 @@ namespace sins::ui {
 struct MagPointBatch {
   std::vector<std::array<float, 3>> mag_sensor_uT;  ///< one entry per point
   std::vector<double> t_s;                          ///< same length, seconds
-  std::vector<int> cell;          ///< coverage cell index (0..cells-1) per point, -1 unknown
-  std::vector<bool> excluded;     ///< true for points dropped as a disturbance (same length)
+  std::vector<int> cell;       ///< coverage cell index (0..cells-1) per point, -1 unknown
+  std::vector<bool> excluded;  ///< true for points dropped as a disturbance (same length)
 };
 
 /// Live coverage model of the calibration engine (equal-area cells in the sensor frame).
 struct CoverageState {
   std::vector<std::array<float, 3>> cell_centres;  ///< unit vectors, one per cell
-  std::vector<float> cell_fill;      ///< 0 (empty) .. 1 (enough points), one per cell
-  float coverage_fraction = 0.0f;    ///< share of cells filled, 0..1
-  int point_count = 0;               ///< accepted points so far
+  std::vector<float> cell_fill;                    ///< 0 (empty) .. 1 (enough points), one per cell
+  float coverage_fraction = 0.0f;                  ///< share of cells filled, 0..1
+  int point_count = 0;                             ///< accepted points so far
   bool has_next_direction = false;
   std::array<float, 3> next_direction_sensor{0.0f, 0.0f, 1.0f};  ///< unit, "point here next"
-  std::string next_sentence;         ///< e.g. "Turn the board so that +Z points down."
-  bool disturbance = false;          ///< the field magnitude jumped; recent points excluded
+  std::string next_sentence;  ///< e.g. "Turn the board so that +Z points down."
+  bool disturbance = false;   ///< the field magnitude jumped; recent points excluded
 };
 
 /// Live fit quality during capture and the final result card.
 struct CalibrationCheck {
-  std::string name;     ///< e.g. "Coverage"
-  std::string value;    ///< formatted with its unit, e.g. "87 %"
-  std::string limit;    ///< e.g. ">= 80 %"
+  std::string name;   ///< e.g. "Coverage"
+  std::string value;  ///< formatted with its unit, e.g. "87 %"
+  std::string limit;  ///< e.g. ">= 80 %"
   bool pass = false;
-  std::string reason;   ///< in words, e.g. "directions around -Y were never visited"
+  std::string reason;  ///< in words, e.g. "directions around -Y were never visited"
 };
 
 struct EllipsoidFit {

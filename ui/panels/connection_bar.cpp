@@ -26,13 +26,18 @@ QLabel* caption(const QString& text, QWidget* parent) {
 
 QString stateColour(ConnectionState state) {
   switch (state) {
-    case ConnectionState::kConnected: return QStringLiteral("#2e7d32");
-    case ConnectionState::kReplaying: return QStringLiteral("#1565c0");
+    case ConnectionState::kConnected:
+      return QStringLiteral("#2e7d32");
+    case ConnectionState::kReplaying:
+      return QStringLiteral("#1565c0");
     case ConnectionState::kConnecting:
-    case ConnectionState::kReconnecting: return QStringLiteral("#f9a825");
+    case ConnectionState::kReconnecting:
+      return QStringLiteral("#f9a825");
     case ConnectionState::kStalled:
-    case ConnectionState::kError: return QStringLiteral("#c62828");
-    case ConnectionState::kDisconnected: break;
+    case ConnectionState::kError:
+      return QStringLiteral("#c62828");
+    case ConnectionState::kDisconnected:
+      break;
   }
   return QStringLiteral("#757575");
 }
@@ -134,8 +139,9 @@ void ConnectionBar::refreshPorts() {
     source_->addItem(port.displayText(), int(SourceKind::kSerialPort));
     source_->setItemData(source_->count() - 1, port.system_path, kPathRole);
   }
-  source_->addItem(replay_path_.isEmpty() ? tr("Replay a session file…")
-                                          : tr("Replay: %1").arg(QFileInfo(replay_path_).fileName()),
+  source_->addItem(replay_path_.isEmpty()
+                       ? tr("Replay a session file…")
+                       : tr("Replay: %1").arg(QFileInfo(replay_path_).fileName()),
                    int(SourceKind::kReplayFile));
   source_->setItemData(source_->count() - 1, replay_path_, kPathRole);
   int index = 0;
@@ -151,19 +157,20 @@ ConnectionRequest ConnectionBar::request() const {
   ConnectionRequest r;
   r.kind = static_cast<SourceKind>(source_->currentData(kKindRole).toInt());
   r.scenario = scenario_->currentText();
-  r.port_path = r.kind == SourceKind::kSerialPort ? source_->currentData(kPathRole).toString()
-                                                  : QString();
+  r.port_path =
+      r.kind == SourceKind::kSerialPort ? source_->currentData(kPathRole).toString() : QString();
   r.baud = baud_->currentData().toInt();
   r.protocol = protocol_->currentData().toString();
   r.replay_path = r.kind == SourceKind::kReplayFile ? replay_path_ : QString();
   return r;
 }
 
-void ConnectionBar::onSourceChanged() { updateEnabled(); }
+void ConnectionBar::onSourceChanged() {
+  updateEnabled();
+}
 
 void ConnectionBar::updateEnabled() {
-  const bool idle =
-      state_ == ConnectionState::kDisconnected || state_ == ConnectionState::kError;
+  const bool idle = state_ == ConnectionState::kDisconnected || state_ == ConnectionState::kError;
   const auto kind = static_cast<SourceKind>(source_->currentData(kKindRole).toInt());
   source_->setEnabled(idle);
   refresh_->setEnabled(idle);
@@ -178,8 +185,7 @@ void ConnectionBar::updateEnabled() {
 }
 
 void ConnectionBar::onConnectClicked() {
-  const bool idle =
-      state_ == ConnectionState::kDisconnected || state_ == ConnectionState::kError;
+  const bool idle = state_ == ConnectionState::kDisconnected || state_ == ConnectionState::kError;
   if (idle) {
     setConnectionState(ConnectionState::kConnecting);
     emit connectRequested(request());
@@ -194,11 +200,12 @@ void ConnectionBar::onRecordClicked() {
   if (!recording_) {
     QSettings settings;
     const QString folder = settings.value(QStringLiteral("record/folder")).toString();
-    const QString name = QStringLiteral("session-%1.sins")
-                             .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Record the session to"), folder + QLatin1Char('/') + name,
-        tr("SINS sessions (*.sins)"));
+    const QString name =
+        QStringLiteral("session-%1.sins")
+            .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
+    const QString path = QFileDialog::getSaveFileName(this, tr("Record the session to"),
+                                                      folder + QLatin1Char('/') + name,
+                                                      tr("SINS sessions (*.sins)"));
     if (path.isEmpty()) {
       record_->setChecked(false);
       return;

@@ -9,11 +9,11 @@ enum class SourceKind { kSimulatedDevice, kSerialPort, kReplayFile };
 
 struct ConnectionRequest {
   SourceKind kind = SourceKind::kSimulatedDevice;
-  QString scenario;       ///< simulated device: scenario name
-  QString port_path;      ///< serial: e.g. "/dev/ttyUSB0"
-  int baud = 921600;      ///< serial
+  QString scenario;                           ///< simulated device: scenario name
+  QString port_path;                          ///< serial: e.g. "/dev/ttyUSB0"
+  int baud = 921600;                          ///< serial
   QString protocol = QStringLiteral("auto");  ///< wire protocol, "auto" detects it
-  QString replay_path;    ///< replay: session file
+  QString replay_path;                        ///< replay: session file
 };
 
 }  // namespace sins::ui

@@ -63,15 +63,16 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   zupt_detector_->addItem(tr("|ω| small"), int(ZuptDetector::kGyroNorm));
   zupt_detector_->addItem(tr("Low acc variance"), int(ZuptDetector::kAccVariance));
   zupt_detector_->addItem(tr("Combined"), int(ZuptDetector::kCombined));
-  zupt_acc_ = spin(0.0, 5.0, 0.01, 3, QStringLiteral(" m/s²"),
-                   tr("||a| − g| below this counts as still"));
-  zupt_gyro_ = spin(0.0, 2.0, 0.005, 3, QStringLiteral(" rad/s"),
-                    tr("|ω| below this counts as still"));
+  zupt_acc_ =
+      spin(0.0, 5.0, 0.01, 3, QStringLiteral(" m/s²"), tr("||a| − g| below this counts as still"));
+  zupt_gyro_ =
+      spin(0.0, 2.0, 0.005, 3, QStringLiteral(" rad/s"), tr("|ω| below this counts as still"));
   zupt_duration_ = spin(0.0, 5.0, 0.05, 2, QStringLiteral(" s"),
                         tr("Still for at least this long before a ZUPT is applied"));
   baseline_ = new QCheckBox(tr("Baseline-shift cancellation"), zupt_box);
-  baseline_->setToolTip(tr("Subtract the slowly varying bias of the projected acceleration "
-                           "(the article's Fig. 11)"));
+  baseline_->setToolTip(
+      tr("Subtract the slowly varying bias of the projected acceleration "
+         "(the article's Fig. 11)"));
   auto* zupt_form = new QFormLayout(zupt_box);
   zupt_form->addRow(zupt_enabled_);
   zupt_form->addRow(tr("Detector"), zupt_detector_);
@@ -118,8 +119,9 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
       return;
     remember(path);
     QString error;
-    profile_status_->setText(loadProfile(path, &error) ? tr("Loaded %1").arg(QFileInfo(path).fileName())
-                                                       : tr("Not loaded: %1").arg(error));
+    profile_status_->setText(loadProfile(path, &error)
+                                 ? tr("Loaded %1").arg(QFileInfo(path).fileName())
+                                 : tr("Not loaded: %1").arg(error));
   });
   connect(save, &QPushButton::clicked, this, [this, remember] {
     const QString path = QFileDialog::getSaveFileName(
@@ -131,8 +133,9 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
       return;
     remember(path);
     QString error;
-    profile_status_->setText(saveProfile(path, &error) ? tr("Saved %1").arg(QFileInfo(path).fileName())
-                                                       : tr("Not saved: %1").arg(error));
+    profile_status_->setText(saveProfile(path, &error)
+                                 ? tr("Saved %1").arg(QFileInfo(path).fileName())
+                                 : tr("Not saved: %1").arg(error));
   });
 
   auto* layout = new QVBoxLayout(this);
@@ -182,7 +185,8 @@ void ParametersPanel::emitChanged() {
   if (updating_)
     return;
   const bool zupt = zupt_enabled_->isChecked();
-  for (QWidget* w : std::initializer_list<QWidget*>{zupt_detector_, zupt_acc_, zupt_gyro_, zupt_duration_})
+  for (QWidget* w :
+       std::initializer_list<QWidget*>{zupt_detector_, zupt_acc_, zupt_gyro_, zupt_duration_})
     w->setEnabled(zupt);
   emit settingsChanged(settings());
 }

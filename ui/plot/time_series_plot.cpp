@@ -41,7 +41,7 @@ TimeSeriesPlot::TimeSeriesPlot(const QString& title, const QString& y_title, con
 
   view_ = new QChartView(chart_, this);
   view_->setRenderHint(QPainter::Antialiasing, false);  // software rendering: 3x cheaper
-  view_->setContextMenuPolicy(Qt::NoContextMenu);  // the widget's own menu handles it
+  view_->setContextMenuPolicy(Qt::NoContextMenu);       // the widget's own menu handles it
   readout_ = new QLabel(this);
   readout_->setTextFormat(Qt::RichText);
   readout_->setObjectName(QStringLiteral("readout"));
@@ -176,9 +176,13 @@ void TimeSeriesPlot::setAutoYRange(double min_span) {
   dirty_ = true;
 }
 
-void TimeSeriesPlot::setReadoutVisible(bool visible) { readout_->setVisible(visible); }
+void TimeSeriesPlot::setReadoutVisible(bool visible) {
+  readout_->setVisible(visible);
+}
 
-void TimeSeriesPlot::setLegendVisible(bool visible) { chart_->legend()->setVisible(visible); }
+void TimeSeriesPlot::setLegendVisible(bool visible) {
+  chart_->legend()->setVisible(visible);
+}
 
 void TimeSeriesPlot::setCompact(bool compact) {
   compact_ = compact;
@@ -289,7 +293,8 @@ void TimeSeriesPlot::updateReadout() {
   }
   QString text = parts.join(QStringLiteral("&nbsp;&nbsp; "));
   if (!unit_.isEmpty())
-    text += QStringLiteral("&nbsp;&nbsp;<span style='color:#666'>%1</span>").arg(unit_.toHtmlEscaped());
+    text +=
+        QStringLiteral("&nbsp;&nbsp;<span style='color:#666'>%1</span>").arg(unit_.toHtmlEscaped());
   if (!compact_)
     text += QStringLiteral("&nbsp;&nbsp;<span style='color:#888'>@ t = %1 s</span>")
                 .arg(store_->lastTime(), 0, 'f', 2);
@@ -369,8 +374,9 @@ void TimeSeriesPlot::contextMenuEvent(QContextMenuEvent* event) {
   if (chosen == pause)
     setPaused(!paused_);
   else if (chosen == exporter)
-    runExportDialog(this, *this, title_.simplified().replace(QLatin1Char(' '), QLatin1Char('_')) +
-                                     QStringLiteral(".png"));
+    runExportDialog(
+        this, *this,
+        title_.simplified().replace(QLatin1Char(' '), QLatin1Char('_')) + QStringLiteral(".png"));
 }
 
 }  // namespace sins::ui::plot

@@ -31,8 +31,8 @@ TimeSeriesStore::TimeSeriesStore(std::size_t trace_count, TimeSeriesStoreCapacit
   for (std::size_t k = 0; k < trace_count_; ++k)
     full_v_.emplace_back(capacity_.full_rate_capacity);
   initLevel(recent_, capacity_.recent_bucket_s, capacity_.recent_capacity, false);
-  initLevel(history_, capacity_.history_bucket_s, std::max<std::size_t>(2, capacity_.history_capacity),
-            true);
+  initLevel(history_, capacity_.history_bucket_s,
+            std::max<std::size_t>(2, capacity_.history_capacity), true);
 }
 
 void TimeSeriesStore::initLevel(Level& level, double width_s, std::size_t capacity,
@@ -58,8 +58,8 @@ void TimeSeriesStore::clear() {
   for (auto& ring : full_v_)
     ring.clear();
   initLevel(recent_, capacity_.recent_bucket_s, capacity_.recent_capacity, false);
-  initLevel(history_, capacity_.history_bucket_s, std::max<std::size_t>(2, capacity_.history_capacity),
-            true);
+  initLevel(history_, capacity_.history_bucket_s,
+            std::max<std::size_t>(2, capacity_.history_capacity), true);
   samples_appended_ = 0;
   rejected_ = 0;
   first_t_ = 0.0;
@@ -168,23 +168,21 @@ std::vector<PlotPoint> TimeSeriesStore::extract(std::size_t trace, double t0, do
                                                 int columns) const {
   if (full_t_.empty() || trace >= trace_count_)
     return {};
-  if (t0 >= full_t_.front())
-    {
-      const auto key = [this](std::size_t i) { return full_t_[i]; };
-      const std::size_t begin = lowerBound(full_t_.size(), t0, key);
-      const std::size_t end = lowerBound(full_t_.size(), std::nextafter(t1, 1e300), key);
-      const auto& values = full_v_[trace];
-      return decimateMinMax(
-          begin, end, key, [&values](std::size_t i) { return double(values[i]); }, t0, t1,
-          columns);
-    }
+  if (t0 >= full_t_.front()) {
+    const auto key = [this](std::size_t i) { return full_t_[i]; };
+    const std::size_t begin = lowerBound(full_t_.size(), t0, key);
+    const std::size_t end = lowerBound(full_t_.size(), std::nextafter(t1, 1e300), key);
+    const auto& values = full_v_[trace];
+    return decimateMinMax(
+        begin, end, key, [&values](std::size_t i) { return double(values[i]); }, t0, t1, columns);
+  }
   if (recent_.count > 0 && t0 >= recent_.t_begin[recent_.at(0)])
     return fromLevel(recent_, trace, t0, t1, columns);
   return fromLevel(history_, trace, t0, t1, columns);
 }
 
-std::vector<PlotPoint> TimeSeriesStore::fromLevel(const Level& level, std::size_t trace,
-                                                  double t0, double t1, int columns) const {
+std::vector<PlotPoint> TimeSeriesStore::fromLevel(const Level& level, std::size_t trace, double t0,
+                                                  double t1, int columns) const {
   std::vector<PlotPoint> points;
   points.reserve(level.count * 2 + 64);
   const auto& lo = level.lo[trace];

@@ -12,12 +12,18 @@ namespace {
 
 QColor colourOf(GateState state) {
   switch (state) {
-    case GateState::kUsed: return palette::used();
-    case GateState::kRejectedMagnitude: return palette::rejected();
-    case GateState::kRejectedDip: return palette::dip();
-    case GateState::kRejectedInnovation: return palette::innovation();
-    case GateState::kRejectedRecovering: return palette::recovering();
-    case GateState::kNotAvailable: break;
+    case GateState::kUsed:
+      return palette::used();
+    case GateState::kRejectedMagnitude:
+      return palette::rejected();
+    case GateState::kRejectedDip:
+      return palette::dip();
+    case GateState::kRejectedInnovation:
+      return palette::innovation();
+    case GateState::kRejectedRecovering:
+      return palette::recovering();
+    case GateState::kNotAvailable:
+      break;
   }
   return QColor(Qt::transparent);
 }
@@ -36,8 +42,8 @@ QString legendHtml() {
 
 GateTimelineView::GateTimelineView(QWidget* parent) : LiveView(parent) {
   timeline_ = new plot::TimeSeriesPlot(
-      tr("Gates: accelerometer (top lane), magnetometer (middle), ZUPT (bottom)"),
-      tr("lane"), QString(), this);
+      tr("Gates: accelerometer (top lane), magnetometer (middle), ZUPT (bottom)"), tr("lane"),
+      QString(), this);
   // One invisible trace carries the time axis; the content is in the spans.
   timeline_->addTrace(QStringLiteral("t"), QColor(Qt::transparent));
   timeline_->setYRange(0.0, 1.0);
@@ -45,10 +51,10 @@ GateTimelineView::GateTimelineView(QWidget* parent) : LiveView(parent) {
   timeline_->setLegendVisible(false);
   for (std::size_t i = 1; i < kStates; ++i) {  // kNotAvailable draws nothing
     const auto s = static_cast<GateState>(i);
-    acc_category_[i] = timeline_->addSpanCategory(QString::fromUtf8(gateStateText(s)),
-                                                  colourOf(s), 0.68, 0.95);
-    mag_category_[i] = timeline_->addSpanCategory(QString::fromUtf8(gateStateText(s)),
-                                                  colourOf(s), 0.37, 0.64);
+    acc_category_[i] =
+        timeline_->addSpanCategory(QString::fromUtf8(gateStateText(s)), colourOf(s), 0.68, 0.95);
+    mag_category_[i] =
+        timeline_->addSpanCategory(QString::fromUtf8(gateStateText(s)), colourOf(s), 0.37, 0.64);
   }
   acc_category_[0] = mag_category_[0] = -1;
   zupt_category_ = timeline_->addSpanCategory(tr("ZUPT"), palette::zupt(), 0.06, 0.33);

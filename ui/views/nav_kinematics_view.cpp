@@ -28,8 +28,8 @@ NavKinematicsView::NavKinematicsView(QWidget* parent) : LiveView(parent) {
   raw_acceleration_->setAutoYRange(0.2);
   raw_acceleration_->setVisible(false);
 
-  velocity_ = new plot::TimeSeriesPlot(tr("Velocity v_n"), tr("v [m/s]"), QStringLiteral("m/s"),
-                                       this);
+  velocity_ =
+      new plot::TimeSeriesPlot(tr("Velocity v_n"), tr("v [m/s]"), QStringLiteral("m/s"), this);
   velocity_->addTrace(QStringLiteral("x"), palette::axisX());
   velocity_->addTrace(QStringLiteral("y"), palette::axisY());
   velocity_->addTrace(QStringLiteral("z"), palette::axisZ());
@@ -54,8 +54,8 @@ void NavKinematicsView::appendBatch(const FusionBatch& batch) {
   for (const FusionFrame& f : batch) {
     const auto& a = f.acc_nav_corrected_m_s2;
     const auto& b = f.acc_nav_baseline_m_s2;
-    acceleration_->appendRow(f.t_s, {float(a[0]), float(a[1]), float(a[2]), float(b[0]),
-                                     float(b[1]), float(b[2])});
+    acceleration_->appendRow(
+        f.t_s, {float(a[0]), float(a[1]), float(a[2]), float(b[0]), float(b[1]), float(b[2])});
     const auto& r = f.acc_nav_raw_m_s2;
     raw_acceleration_->appendRow(f.t_s, {float(r[0]), float(r[1]), float(r[2])});
     const auto& v = f.vel_nav_m_s;

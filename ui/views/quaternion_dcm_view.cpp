@@ -10,8 +10,8 @@
 namespace sins::ui {
 
 QuaternionDcmView::QuaternionDcmView(QWidget* parent) : LiveView(parent) {
-  quaternion_ = new plot::TimeSeriesPlot(tr("Attitude quaternion q_nav_body"), tr("q [–]"),
-                                         QString(), this);
+  quaternion_ =
+      new plot::TimeSeriesPlot(tr("Attitude quaternion q_nav_body"), tr("q [–]"), QString(), this);
   quaternion_->addTrace(QStringLiteral("w"), palette::scalar());
   quaternion_->addTrace(QStringLiteral("x"), palette::axisX());
   quaternion_->addTrace(QStringLiteral("y"), palette::axisY());

@@ -15,7 +15,9 @@ class QuaternionDcmView : public LiveView {
   std::vector<plot::TimeSeriesPlot*> timePlots() const override;
 
   plot::TimeSeriesPlot* quaternionPlot() const { return quaternion_; }
-  plot::TimeSeriesPlot* dcmPlot(int row, int column) const { return dcm_[std::size_t(row * 3 + column)]; }
+  plot::TimeSeriesPlot* dcmPlot(int row, int column) const {
+    return dcm_[std::size_t(row * 3 + column)];
+  }
 
  private:
   plot::TimeSeriesPlot* quaternion_ = nullptr;
