@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -110,6 +111,23 @@ class MainWindowTest : public QObject {
     QVERIFY(window.statusPanel()->text().contains(QStringLiteral("CRC errors 3")));
     window.onConnectionState(ConnectionState::kConnected, QStringLiteral("simulated: tumble"));
     QVERIFY(window.connectionBar()->stateLabel()->text().contains(QStringLiteral("Connected")));
+    // Cost of one full redraw round of every visible strip chart (reported, not asserted).
+    std::vector<plot::TimeSeriesPlot*> plots;
+    for (LiveView* v : std::initializer_list<LiveView*>{
+             window.quaternionView(), window.attitudeView(), window.kinematicsView(),
+             window.trackView(), window.gateView()})
+      for (auto* p : v->timePlots())
+        if (p->isVisible())
+          plots.push_back(p);
+    QElapsedTimer clock;
+    clock.start();
+    for (int round = 0; round < 10; ++round) {
+      for (auto* p : plots)
+        p->redrawNow();
+      QCoreApplication::processEvents();  // includes the paint
+    }
+    qInfo("%d visible strip charts: one redraw round (update + paint) %.1f ms", int(plots.size()),
+          clock.nsecsElapsed() * 1e-6 / 10.0);
     QTest::qWait(1100);  // one UI-rate update
     test::screenshot(&window, QStringLiteral("main_window"));
 
