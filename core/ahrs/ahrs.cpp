@@ -64,11 +64,11 @@ bool finite3(const Eigen::Vector3d& v) {
   return v.allFinite();
 }
 
-// Far beyond any sensor this app reads (ADIS16470: 35 rad/s, 392 m/s^2; RM3100: 800 uT), yet small
-// enough that the filters' products cannot overflow: anything larger is corrupt data (found by
-// tests/reliability: 1e12 rad/s turned the seed EKF's output into NaN for good).
-constexpr double kMaxPlausibleGyro_rad_s = 1e3;
-constexpr double kMaxPlausibleAcc_m_s2 = 1e4;
+// Beyond any sensor this app reads (ADIS16470: 35 rad/s, 392 m/s^2; RM3100: 800 uT), yet small
+// enough that the filters stay finite: anything larger is corrupt data (found by
+// tests/reliability: 1e3 rad/s turned the seed EKF's output into NaN for good).
+constexpr double kMaxPlausibleGyro_rad_s = 100.0;
+constexpr double kMaxPlausibleAcc_m_s2 = 2000.0;
 constexpr double kMaxPlausibleMag_uT = 1e5;
 
 bool within(const Eigen::Vector3d& v, double limit) {

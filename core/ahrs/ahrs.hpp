@@ -68,7 +68,7 @@ class Ahrs {
   explicit Ahrs(const AhrsParams& params = AhrsParams{});
 
   /// One IMU cycle. Bad input (NaN/Inf, zero acceleration, non-increasing time, a magnitude no
-  /// sensor produces: > 1e3 rad/s or > 1e4 m/s^2) is skipped and reported with input_ok = false;
+  /// sensor produces: > 100 rad/s or > 2000 m/s^2) is skipped and reported with input_ok = false;
   /// the state is then unchanged.
   AhrsOutput updateImu(const ImuSample& imu);
   /// Queues a magnetometer sample (already calibrated, body frame, uT). Returns false (and counts

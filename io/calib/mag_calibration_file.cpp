@@ -17,6 +17,9 @@
 namespace sins::io {
 namespace {
 
+/// Largest count read from a file: every whole number up to 2^53 is exact in a double.
+constexpr double kMaxExactCount = 9007199254740992.0;
+
 constexpr const char* kFormatName = "sins-studio magnetometer calibration";
 constexpr int kFormatVersion = 1;
 constexpr const char* kModelText = "m_cal = W (m_raw - b)";
@@ -134,7 +137,7 @@ class JsonReader {
   }
   std::size_t count(const char* key) {
     const double v = number(key);
-    if (v < 0.0 || v != std::floor(v)) {
+    if (v < 0.0 || v > kMaxExactCount || v != std::floor(v)) {  // larger: the cast is UB
       fail(key, "must be a non-negative whole number");
       return 0;
     }
@@ -531,10 +534,19 @@ MagCalibrationFileResult magCalibrationFromIni(const std::string& ini) {
   } else {
     rec.rm3100_cycle_count = static_cast<std::uint16_t>(cc);
   }
+  // Validated as the JSON reader does, so whatever is read here can be written as JSON again
+  // (found by tests/fuzz/fuzz_calibration_file).
   const double n = numbers("sample_count", 1)[0];
-  rec.metrics.sample_count = n >= 0.0 ? static_cast<std::size_t>(n) : 0;
+  if (n < 0.0 || n > kMaxExactCount || n != std::floor(n)) {
+    errors += "sample_count: must be a non-negative whole number\n";
+  } else {
+    rec.metrics.sample_count = static_cast<std::size_t>(n);
+  }
   if (const std::string* d = value("created_utc")) {
     rec.created_utc = *d;
+    if (!d->empty() && !QDateTime::fromString(QString::fromStdString(*d), Qt::ISODate).isValid()) {
+      errors += "created_utc: must be an ISO 8601 date and time\n";
+    }
   }
   if (const std::string* v = value("app_version")) {
     rec.app_version = *v;

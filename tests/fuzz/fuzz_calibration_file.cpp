@@ -3,6 +3,7 @@
 // read again; whatever is rejected must name a reason.
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 
 #include "io/calib/mag_calibration_file.hpp"
@@ -30,6 +31,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const sins::io::MagCalibrationFileResult again =
       sins::io::magCalibrationFromJson(sins::io::magCalibrationToJson(r.record));
+  if (!again.ok)
+    std::fprintf(stderr, "accepted record does not read back: %s\n", again.error.c_str());
   SINS_FUZZ_CHECK(again.ok);
   return 0;
 }

@@ -163,10 +163,10 @@ TEST_P(AhrsBadInput, BadSamplesAreSkippedAndCountedAndTheOutputIsNeverNaN) {
   EXPECT_EQ(filter.counters().mag_bad_input, 2u);
 
   // Saturated and absurd (but finite) values: used or gated up to what a sensor can produce,
-  // rejected and counted beyond (1e3 rad/s, 1e4 m/s^2, 1e5 uT); never NaN.
+  // rejected and counted beyond (100 rad/s, 2000 m/s^2, 1e5 uT); never NaN.
   const std::uint64_t bad_imu_before_big = filter.counters().imu_bad_input;
   const std::uint64_t bad_mag_before_big = filter.counters().mag_bad_input;
-  for (double big : {34.9, 1e3, 1e4, 1e12, 1e300}) {
+  for (double big : {34.9, 99.0, 1e3, 1e4, 1e12, 1e300}) {
     for (int i = 0; i < 20; ++i) {
       ImuSample s = still(k * dt);
       s.gyro_body_rad_s = {big, -big, big};
@@ -175,7 +175,7 @@ TEST_P(AhrsBadInput, BadSamplesAreSkippedAndCountedAndTheOutputIsNeverNaN) {
       step(s);
     }
   }
-  EXPECT_EQ(filter.counters().imu_bad_input, bad_imu_before_big + 60u);  // 1e4, 1e12, 1e300
+  EXPECT_EQ(filter.counters().imu_bad_input, bad_imu_before_big + 80u);  // 1e3 and up
   EXPECT_EQ(filter.counters().mag_bad_input, bad_mag_before_big + 40u);  // 1e12, 1e300
   // Back to normal samples: the filter keeps running with finite output.
   for (int i = 0; i < 400; ++i) {

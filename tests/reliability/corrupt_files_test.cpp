@@ -102,6 +102,32 @@ TEST(CorruptFiles, FailedWriteOfANewCalibrationLeavesThePreviousFileInUse) {
   EXPECT_EQ(now.record.calibration.hard_iron_uT, previous.calibration.hard_iron_uT);
 }
 
+// Fuzz finding: the INI reader accepted any created_utc and huge sample counts (a UB cast), so a
+// calibration read from INI could not be saved as JSON and read back.
+TEST(CorruptFiles, CalibrationIniIsValidatedLikeJson) {
+  const std::string ini = io::magCalibrationToIni(goodRecord());
+  ASSERT_TRUE(io::magCalibrationFromIni(ini).ok) << io::magCalibrationFromIni(ini).error;
+
+  const auto bad_date = io::magCalibrationFromIni(
+      replaced(ini, "created_utc=2026-12-13T04:00:00Z", "created_utc=2026-12-13T04:00esla (uT),"));
+  EXPECT_FALSE(bad_date.ok);
+  EXPECT_NE(bad_date.error.find("created_utc"), std::string::npos) << bad_date.error;
+
+  const auto huge =
+      io::magCalibrationFromIni(replaced(ini, "sample_count=0", "sample_count=1e300"));
+  EXPECT_FALSE(huge.ok);
+  EXPECT_NE(huge.error.find("sample_count"), std::string::npos) << huge.error;
+
+  const std::string json = io::magCalibrationToJson(goodRecord());
+  const std::size_t at = json.find("\"sample_count\": ");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t end = json.find_first_of(",\n}", at + 16);
+  const auto huge_json =
+      io::magCalibrationFromJson(json.substr(0, at) + "\"sample_count\": 1e300" + json.substr(end));
+  EXPECT_FALSE(huge_json.ok);
+  EXPECT_NE(huge_json.error.find("sample_count"), std::string::npos) << huge_json.error;
+}
+
 TEST(CorruptFiles, ProfileWithABadValueNamesTheKeyAndLine) {
   const std::string text = dr::formatProfile(dr::builtinProfiles().front());
   ASSERT_TRUE(dr::parseProfile(text).ok);
