@@ -1,0 +1,143 @@
+#include "core/pipeline/fusion_pipeline.hpp"
+
+#include "core/dr/profile.hpp"
+
+namespace sins::pipeline {
+namespace {
+
+/// AHRS settings that define the navigation frame or its alignment: changing one needs a new
+/// alignment. (Every other AHRS field also needs a new Ahrs, whose state cannot be carried over.)
+bool sameAhrsParams(const ahrs::AhrsParams& a, const ahrs::AhrsParams& b) {
+  return a.mode == b.mode && a.frame == b.frame && a.declination_rad == b.declination_rad &&
+         a.use_magnetometer == b.use_magnetometer &&
+         a.alignment_duration_s == b.alignment_duration_s &&
+         a.alignment_timeout_s == b.alignment_timeout_s &&
+         a.rest_gyro_threshold_rad_s == b.rest_gyro_threshold_rad_s &&
+         a.rest_acc_threshold_m_s2 == b.rest_acc_threshold_m_s2 &&
+         a.rest_min_duration_s == b.rest_min_duration_s &&
+         a.rest_filter_tau_s == b.rest_filter_tau_s && a.gates_enabled == b.gates_enabled &&
+         a.acc_norm_tolerance_m_s2 == b.acc_norm_tolerance_m_s2 &&
+         a.mag_norm_tolerance_uT == b.mag_norm_tolerance_uT &&
+         a.dip_tolerance_rad == b.dip_tolerance_rad &&
+         a.mag_innovation_tolerance_rad == b.mag_innovation_tolerance_rad &&
+         a.mag_innovation_timeout_s == b.mag_innovation_timeout_s &&
+         a.acc_holdoff_s == b.acc_holdoff_s && a.mag_holdoff_s == b.mag_holdoff_s &&
+         a.mag_max_age_s == b.mag_max_age_s && a.max_imu_gap_s == b.max_imu_gap_s &&
+         a.gn_max_iterations == b.gn_max_iterations && a.gn_tolerance_rad == b.gn_tolerance_rad &&
+         a.seed_gyro_noise_floor_rad_s == b.seed_gyro_noise_floor_rad_s &&
+         a.seed_acc_noise_floor_m_s2 == b.seed_acc_noise_floor_m_s2 &&
+         a.seed_initial_p == b.seed_initial_p &&
+         a.gyro_noise_density_rad_s_rthz == b.gyro_noise_density_rad_s_rthz &&
+         a.gyro_bias_random_walk_rad_s2_rthz == b.gyro_bias_random_walk_rad_s2_rthz &&
+         a.acc_direction_noise_rad_rts == b.acc_direction_noise_rad_rts &&
+         a.acc_dynamic_scale_m_s2 == b.acc_dynamic_scale_m_s2 &&
+         a.mag_heading_noise_rad_rts == b.mag_heading_noise_rad_rts &&
+         a.rest_gyro_noise_density_rad_s_rthz == b.rest_gyro_noise_density_rad_s_rthz &&
+         a.mekf_initial_tilt_std_rad == b.mekf_initial_tilt_std_rad &&
+         a.mekf_initial_heading_std_rad == b.mekf_initial_heading_std_rad &&
+         a.mekf_initial_bias_std_rad_s == b.mekf_initial_bias_std_rad_s &&
+         a.mekf_unaligned_bias_std_rad_s == b.mekf_unaligned_bias_std_rad_s;
+}
+
+}  // namespace
+
+FusionPipeline::FusionPipeline(const PipelineParams& params)
+    : params_(params), ahrs_(effectiveAhrsParams(params)), dr_(effectiveDrParams(params)) {}
+
+ahrs::AhrsParams FusionPipeline::effectiveAhrsParams(const PipelineParams& p) {
+  ahrs::AhrsParams a = p.ahrs;
+  a.gates_enabled = a.gates_enabled && p.gates_enabled;
+  return a;
+}
+
+dr::DeadReckoningParams FusionPipeline::effectiveDrParams(const PipelineParams& p) {
+  dr::DeadReckoningParams d = p.dr;
+  d.initial_specific_force = dr::InitialSpecificForce::kExternal;
+  return d;
+}
+
+void FusionPipeline::startDr(const ahrs::AhrsOutput& aligned_output) {
+  const ahrs::AhrsState& s = ahrs_.state();
+  // What the accelerometer read at rest, seen in the navigation frame (bias and scale error
+  // included, as eq. 14 wants); the alignment attitude is the bias model's reference.
+  acc_nav0_m_s2_ = s.gravity_ref_m_s2 * s.up_nav;
+  C_ref_nav_body_ = aligned_output.C_nav_body;
+  dr_.setInitialSpecificForce(acc_nav0_m_s2_, C_ref_nav_body_);
+  dr_started_ = true;
+}
+
+FusionSample FusionPipeline::processImu(const ImuSample& imu) {
+  ++counters_.imu_samples;
+  FusionSample out;
+  out.t_s = imu.t_s;
+  out.ahrs = ahrs_.updateImu(imu);
+  if (!out.ahrs.input_ok) {
+    ++counters_.imu_rejected;
+    out.dr = last_dr_;
+    out.dr.t_s = imu.t_s;
+    out.dr_active = dr_started_;
+    return out;
+  }
+  if (out.ahrs.aligned && !dr_started_)
+    startDr(out.ahrs);
+  out.dr_active = dr_started_;
+  if (!dr_started_)
+    return out;
+  const Eigen::Vector3d gyro_rad_s = imu.gyro_body_rad_s - out.ahrs.gyro_bias_rad_s;
+  out.dr = dr_.update(imu.t_s, out.ahrs.C_nav_body, imu.acc_body_m_s2, gyro_rad_s);
+  if (out.dr.status != dr::InputStatus::kOk) {
+    ++counters_.dr_rejected;
+  } else {
+    ++counters_.dr_samples;
+    if (out.dr.zupt)
+      ++counters_.zupt_samples;
+    last_dr_ = out.dr;
+  }
+  return out;
+}
+
+void FusionPipeline::processMag(const MagSample& raw_mag) {
+  ++counters_.mag_samples;
+  MagSample mag = raw_mag;
+  if (params_.mag_calibration)
+    mag.mag_sensor_uT = params_.mag_calibration->apply(raw_mag.mag_sensor_uT);
+  if (!ahrs_.updateMag(mag))
+    ++counters_.mag_rejected;
+}
+
+void FusionPipeline::setParams(const PipelineParams& params) {
+  const bool ahrs_changed =
+      !sameAhrsParams(effectiveAhrsParams(params), effectiveAhrsParams(params_));
+  const bool dr_changed = !dr::sameParams(effectiveDrParams(params), effectiveDrParams(params_));
+  params_ = params;
+  if (ahrs_changed) {
+    ahrs_ = ahrs::Ahrs(effectiveAhrsParams(params_));
+    dr_ = dr::DeadReckoning(effectiveDrParams(params_));
+    dr_started_ = false;
+    last_dr_ = {};
+    ++counters_.reinitialisations;
+  } else if (dr_changed) {
+    dr_ = dr::DeadReckoning(effectiveDrParams(params_));
+    last_dr_ = {};
+    if (dr_started_)
+      dr_.setInitialSpecificForce(acc_nav0_m_s2_, C_ref_nav_body_);
+  }
+}
+
+void FusionPipeline::reinitialise() {
+  ahrs_.reset();
+  dr_.reset();
+  dr_started_ = false;
+  last_dr_ = {};
+  ++counters_.reinitialisations;
+}
+
+void FusionPipeline::resetTrack() {
+  dr_.reset();
+  last_dr_ = {};
+  if (dr_started_)
+    dr_.setInitialSpecificForce(acc_nav0_m_s2_, C_ref_nav_body_);
+  ++counters_.track_resets;
+}
+
+}  // namespace sins::pipeline
