@@ -2,8 +2,12 @@
 
 #include <QTextStream>
 
+#include "app/headless/calibrate_command.hpp"
 #include "app/headless/characterize_command.hpp"
+#include "app/headless/demo_command.hpp"
+#include "app/headless/fuse_command.hpp"
 #include "app/headless/headless.hpp"
+#include "app/headless/monitor_command.hpp"
 #include "sins/version.hpp"
 
 namespace sins::headless {
@@ -19,6 +23,15 @@ int runVersion(const QStringList&) {
 const std::vector<Command>& commands() {
   static const std::vector<Command> kCommands = {
       {QStringLiteral("version"), QStringLiteral("print the version"), runVersion},
+      {QStringLiteral("demo"),
+       QStringLiteral("built-in simulated device end to end, with errors against the truth"),
+       runDemo},
+      {QStringLiteral("calibrate"),
+       QStringLiteral("magnetometer calibration from a recording (JSON, C header, INI)"),
+       runCalibrate},
+      {QStringLiteral("fuse"), QStringLiteral("AHRS + dead reckoning over a recording"), runFuse},
+      {QStringLiteral("monitor"),
+       QStringLiteral("live statistics and attitude from a serial port; records"), runMonitor},
       {QStringLiteral("characterize"),
        QStringLiteral("IMU noise, Allan deviation and tuning from a static capture"),
        runCharacterize},

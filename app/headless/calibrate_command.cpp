@@ -1,0 +1,164 @@
+// `sins-studio --headless calibrate`: magnetometer calibration from a recording.
+#include "app/headless/calibrate_command.hpp"
+
+#include <QTextStream>
+
+#include <vector>
+
+#include "app/headless/calibrate_report.hpp"
+#include "app/headless/command_support.hpp"
+#include "app/headless/headless.hpp"
+#include "app/headless/sensor_input.hpp"
+#include "core/calib/mag_calibration.hpp"
+
+namespace sins::headless {
+namespace {
+
+const QString kCommand = QStringLiteral("calibrate");
+
+/// Magnetometer points with, when every one has an accelerometer sample close in time, the
+/// specific force for the dip-angle metrics.
+struct Points {
+  std::vector<Eigen::Vector3d> mag_uT;
+  std::vector<Eigen::Vector3d> acc_m_s2;
+  bool acc_for_all = true;
+};
+
+}  // namespace
+
+int runCalibrate(const QStringList& args) {
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral(
+      "Fit the magnetometer's hard and soft iron (m_cal = W (m_raw - b)) to the points of a\n"
+      "recording, print the metrics and the acceptance verdict with its reasons, and write the\n"
+      "calibration (JSON; optionally a C header and an INI file).\n"
+      "Exit codes: 0 accepted, 2 rejected (files written, marked rejected), 1 error."));
+  const QCommandLineOption input({QStringLiteral("i"), QStringLiteral("input")},
+                                 QStringLiteral("Sensor file or session recording."),
+                                 QStringLiteral("FILE"));
+  const QCommandLineOption format(QStringLiteral("format"),
+                                  QStringLiteral("auto (default), csv, raw, binary or session."),
+                                  QStringLiteral("FMT"), QStringLiteral("auto"));
+  const QCommandLineOption out({QStringLiteral("o"), QStringLiteral("out")},
+                               QStringLiteral("Calibration JSON (required)."),
+                               QStringLiteral("cal.json"));
+  const QCommandLineOption c_header(QStringLiteral("c-header"),
+                                    QStringLiteral("Also write a C header for firmware."),
+                                    QStringLiteral("cal.h"));
+  const QCommandLineOption ini(QStringLiteral("ini"), QStringLiteral("Also write an INI file."),
+                               QStringLiteral("cal.ini"));
+  const QCommandLineOption model(
+      QStringLiteral("model"),
+      QStringLiteral("auto (default, from points and coverage), offset, diagonal or full."),
+      QStringLiteral("MODEL"), QStringLiteral("auto"));
+  const QCommandLineOption field(
+      QStringLiteral("field"),
+      QStringLiteral("Known local field strength, uT (default: the fitted radius)."),
+      QStringLiteral("UT"));
+  const QCommandLineOption cycle_count(
+      QStringLiteral("cycle-count"),
+      QStringLiteral("RM3100 cycle count the points were taken with (default 200)."),
+      QStringLiteral("N"), QStringLiteral("200"));
+  const QCommandLineOption time_unit(QStringLiteral("time-unit"),
+                                     QStringLiteral("CSV time unit: s|ms|us."),
+                                     QStringLiteral("UNIT"));
+  const QCommandLineOption mag_unit(QStringLiteral("mag-unit"),
+                                    QStringLiteral("CSV magnetometer unit: uT|nT|G."),
+                                    QStringLiteral("UNIT"));
+  const QCommandLineOption acc_unit(QStringLiteral("acc-unit"),
+                                    QStringLiteral("CSV accelerometer unit: m/s2|g."),
+                                    QStringLiteral("UNIT"));
+  const QCommandLineOption gyro_unit(QStringLiteral("gyro-unit"),
+                                     QStringLiteral("CSV gyro unit: rad/s|deg/s."),
+                                     QStringLiteral("UNIT"));
+  parser.addOptions({input, format, out, c_header, ini, model, field, cycle_count, time_unit,
+                     mag_unit, acc_unit, gyro_unit});
+  if (const auto code = parseCommandLine(
+          parser, args, kCommand,
+          QStringLiteral("--input FILE [--format auto|csv|raw|session] --out cal.json "
+                         "[--c-header cal.h] [--ini cal.ini] [--model auto|offset|diagonal|full]")))
+    return *code;
+  if (!parser.isSet(input) || !parser.isSet(out))
+    return fail(kCommand, QStringLiteral("--input and --out are required (see --help)"));
+
+  std::string error;
+  InputOptions in_opt;
+  if (!inputFormatFromName(parser.value(format), &in_opt.format))
+    return fail(kCommand, QStringLiteral("--format must be auto, csv, raw, binary or session"));
+  if (!parseUnitOverrides(parser.value(time_unit), parser.value(gyro_unit), parser.value(acc_unit),
+                          parser.value(mag_unit), &in_opt.units, &error))
+    return fail(kCommand, error);
+  calib::MagCalibrationParams params;
+  if (!calib::magModelFromName(parser.value(model).toStdString(), &params.model))
+    return fail(kCommand, QStringLiteral("--model must be auto, offset, diagonal or full"));
+  bool ok_number = true;
+  if (parser.isSet(field)) {
+    params.reference_field_uT = parser.value(field).toDouble(&ok_number);
+    if (!ok_number || !(params.reference_field_uT > 0.0))
+      return fail(kCommand, QStringLiteral("--field must be a positive field strength in uT"));
+  }
+  const uint cc = parser.value(cycle_count).toUInt(&ok_number);
+  if (!ok_number || cc == 0 || cc > 65535)
+    return fail(kCommand, QStringLiteral("--cycle-count must be an integer in 1..65535"));
+
+  Points points;
+  bool have_acc = false;
+  double t_acc = 0.0;
+  Eigen::Vector3d last_acc = Eigen::Vector3d::Zero();
+  InputSink sink;
+  sink.imu = [&](const ImuSample& imu) {
+    have_acc = true;
+    t_acc = imu.t_s;
+    last_acc = imu.acc_body_m_s2;
+  };
+  sink.mag = [&](const MagSample& m) {
+    points.mag_uT.push_back(m.mag_sensor_uT);
+    if (have_acc && std::abs(m.t_s - t_acc) < 0.05)
+      points.acc_m_s2.push_back(last_acc);
+    else
+      points.acc_for_all = false;
+  };
+  const InputSummary in = readSensorInput(parser.value(input), in_opt, sink);
+  if (!in.ok)
+    return fail(kCommand, in.error);
+  if (points.mag_uT.empty())
+    return fail(kCommand, "'" + parser.value(input).toStdString() +
+                              "' holds no magnetometer samples (" + std::to_string(in.imu_samples) +
+                              " IMU samples only)");
+  const std::span<const Eigen::Vector3d> acc =
+      points.acc_for_all ? std::span<const Eigen::Vector3d>(points.acc_m_s2)
+                         : std::span<const Eigen::Vector3d>();
+  const calib::MagCalibrationResult r = calib::calibrateMagnetometer(points.mag_uT, params, acc);
+  if (!r.ok)
+    return fail(kCommand, "fit failed: " + r.error);
+
+  CalibrationOutputs outputs{parser.value(out), parser.value(c_header), parser.value(ini)};
+  error = writeCalibrationFiles(r, static_cast<std::uint16_t>(cc), outputs);
+  if (!error.empty())
+    return fail(kCommand, error);
+
+  QTextStream cout(stdout);
+  cout << "input: " << parser.value(input) << " (" << inputFormatName(in.format) << ", "
+       << in.mag_samples << " magnetometer samples";
+  if (in.bad_rows > 0)
+    cout << ", " << in.bad_rows << " bad rows skipped";
+  cout << ")\n" << QString::fromStdString(calibrationReport(r));
+  cout << "written: " << outputs.json;
+  if (!outputs.c_header.isEmpty())
+    cout << ", " << outputs.c_header;
+  if (!outputs.ini.isEmpty())
+    cout << ", " << outputs.ini;
+  cout << "\n";
+  cout.flush();
+  if (!r.acceptance.accepted) {
+    QTextStream(stderr) << "sins-studio calibrate: calibration rejected: "
+                        << QString::fromStdString(r.acceptance.failed_checks.empty()
+                                                      ? std::string("see the metrics")
+                                                      : r.acceptance.failed_checks.front())
+                        << "\n";
+    return kExitQualityFailed;
+  }
+  return kExitOk;
+}
+
+}  // namespace sins::headless

@@ -1,0 +1,81 @@
+#include "app/headless/calibrate_report.hpp"
+
+#include <QFile>
+
+#include <cmath>
+#include <cstdio>
+
+#include "app/headless/command_support.hpp"
+#include "io/calib/mag_calibration_file.hpp"
+
+namespace sins::headless {
+namespace {
+
+std::string line(const char* fmt, double a, double b = 0.0, double c = 0.0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  return buf;
+}
+
+}  // namespace
+
+std::string calibrationReport(const calib::MagCalibrationResult& r) {
+  const auto& m = r.metrics;
+  const auto& c = r.calibration;
+  std::string s;
+  s += std::string("model: ") + calib::magModelName(c.model) + " (" + r.model_reason + ")\n";
+  s += line("points: %.0f (%.0f used, %.0f outliers rejected)\n",
+            static_cast<double>(m.sample_count), static_cast<double>(m.inlier_count),
+            static_cast<double>(m.outlier_count));
+  s += line("hard iron b: %.3f %.3f %.3f uT\n", c.hard_iron_uT.x(), c.hard_iron_uT.y(),
+            c.hard_iron_uT.z());
+  for (int i = 0; i < 3; ++i)
+    s += line(i == 0 ? "soft iron W: %.5f %.5f %.5f\n" : "             %.5f %.5f %.5f\n",
+              c.soft_iron_W(i, 0), c.soft_iron_W(i, 1), c.soft_iron_W(i, 2));
+  s += line("field: %.2f uT (raw |m| %.2f .. %.2f uT)\n", m.field_uT, m.raw_field.min_uT,
+            m.raw_field.max_uT);
+  s += line("fit error: %.3f uT (%.2f %%), variance %.2f %%\n", m.fit_error_uT, m.fit_error_percent,
+            m.variance_percent);
+  s += line("gaps: %.1f %%, wobble %.2f %%, condition number %.3g\n", m.gaps_percent,
+            m.wobble_percent, m.condition_number);
+  if (std::isfinite(m.dip_angle_mean_deg))
+    s += line("dip angle: %.2f deg (std %.2f deg)\n", m.dip_angle_mean_deg, m.dip_angle_std_deg);
+  if (r.acceptance.accepted) {
+    s += "verdict: ACCEPTED\n";
+  } else {
+    s += "verdict: REJECTED\n";
+    for (const auto& why : r.acceptance.failed_checks)
+      s += "  - " + why + "\n";
+  }
+  return s;
+}
+
+std::string writeCalibrationFiles(const calib::MagCalibrationResult& r, std::uint16_t cycle_count,
+                                  const CalibrationOutputs& out) {
+  const io::MagCalibrationRecord record = io::makeMagCalibrationRecord(r, cycle_count);
+  // All texts first, then the files: a failure part-way removes what this call wrote.
+  struct Item {
+    QString path;
+    std::string text;
+  };
+  std::vector<Item> items{{out.json, io::magCalibrationToJson(record)}};
+  if (!out.c_header.isEmpty())
+    items.push_back({out.c_header, io::magCalibrationToCHeader(record)});
+  if (!out.ini.isEmpty())
+    items.push_back({out.ini, io::magCalibrationToIni(record)});
+  std::vector<QString> written;
+  for (const Item& item : items) {
+    const bool existed = QFile::exists(item.path);
+    const std::string error = writeWholeFile(item.path, item.text);
+    if (!error.empty()) {
+      for (const QString& p : written)
+        QFile::remove(p);
+      return error;
+    }
+    if (!existed)
+      written.push_back(item.path);
+  }
+  return {};
+}
+
+}  // namespace sins::headless

@@ -1,0 +1,245 @@
+// `sins-studio --headless fuse`: the GUI's pipeline (calibration -> AHRS -> dead reckoning) over
+// a file, streamed sample by sample; the track CSV is written as it goes (never held in memory).
+#include "app/headless/fuse_command.hpp"
+
+#include <QElapsedTimer>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTextStream>
+
+#include "app/headless/command_support.hpp"
+#include "app/headless/fuse_options.hpp"
+#include "app/headless/headless.hpp"
+#include "app/headless/sensor_input.hpp"
+#include "app/headless/track_writer.hpp"
+
+namespace sins::headless {
+namespace {
+
+const QString kCommand = QStringLiteral("fuse");
+
+QJsonObject inputJson(const QString& path, const InputSummary& in) {
+  QJsonObject o;
+  o[QStringLiteral("path")] = path;
+  o[QStringLiteral("format")] = QString::fromUtf8(inputFormatName(in.format));
+  if (!in.inner_format.empty())
+    o[QStringLiteral("stream_format")] = QString::fromStdString(in.inner_format);
+  o[QStringLiteral("imu_samples")] = static_cast<double>(in.imu_samples);
+  o[QStringLiteral("mag_samples")] = static_cast<double>(in.mag_samples);
+  o[QStringLiteral("rows")] = static_cast<double>(in.rows);
+  o[QStringLiteral("bad_rows")] = static_cast<double>(in.bad_rows);
+  o[QStringLiteral("crc_errors")] = static_cast<double>(in.crc_errors);
+  o[QStringLiteral("lost_samples")] = static_cast<double>(in.lost_samples);
+  QJsonArray warnings;
+  for (const auto& w : in.warnings)
+    warnings.append(QString::fromStdString(w));
+  o[QStringLiteral("warnings")] = warnings;
+  return o;
+}
+
+}  // namespace
+
+int runFuse(const QStringList& args) {
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral(
+      "Run the AHRS and the dead reckoning over a recording, exactly as the GUI does, and write\n"
+      "one track row per IMU sample (columns in docs/headless.md) and a JSON summary.\n"
+      "Input: project CSV, Fusion-style CSV, Raw: text, binary wire stream or a session file.\n"
+      "Exit codes: 0 done, 1 error, 2 quality check failed (never aligned, or NaN in the track)."));
+  const QCommandLineOption input({QStringLiteral("i"), QStringLiteral("input")},
+                                 QStringLiteral("Sensor file or session recording."),
+                                 QStringLiteral("FILE"));
+  const QCommandLineOption format(QStringLiteral("format"),
+                                  QStringLiteral("auto (default), csv, raw, binary or session."),
+                                  QStringLiteral("FMT"), QStringLiteral("auto"));
+  const QCommandLineOption calibration(
+      QStringLiteral("calibration"),
+      QStringLiteral("Magnetometer calibration JSON (from calibrate); default: none."),
+      QStringLiteral("cal.json"));
+  const QCommandLineOption mode(QStringLiteral("mode"),
+                                QStringLiteral("AHRS: mekf (default) or seed (the article's EKF)."),
+                                QStringLiteral("MODE"), QStringLiteral("mekf"));
+  const QCommandLineOption frame(
+      QStringLiteral("frame"),
+      QStringLiteral("Navigation frame: enu (default), ned or initial (body at alignment)."),
+      QStringLiteral("FRAME"), QStringLiteral("enu"));
+  const QCommandLineOption profile(
+      QStringLiteral("profile"),
+      QStringLiteral("Dead-reckoning profile: built-in name (lab_floor, carpet, cart,\n"
+                     "foot-mounted) or a profile file. Default: lab_floor."),
+      QStringLiteral("NAME|FILE"), QStringLiteral("lab floor"));
+  const QCommandLineOption declination(
+      QStringLiteral("declination"),
+      QStringLiteral("Magnetic declination, degrees east (default 0: magnetic north)."),
+      QStringLiteral("DEG"), QStringLiteral("0"));
+  const QCommandLineOption no_gates(QStringLiteral("no-gates"),
+                                    QStringLiteral("Use every accelerometer/magnetometer sample."));
+  const QCommandLineOption no_mag(QStringLiteral("no-mag"),
+                                  QStringLiteral("Ignore the magnetometer (6-D AHRS)."));
+  const QCommandLineOption out({QStringLiteral("o"), QStringLiteral("out")},
+                               QStringLiteral("Track CSV, one row per IMU sample."),
+                               QStringLiteral("track.csv"));
+  const QCommandLineOption summary(QStringLiteral("summary"), QStringLiteral("Summary JSON."),
+                                   QStringLiteral("summary.json"));
+  const QCommandLineOption time_unit(
+      QStringLiteral("time-unit"), QStringLiteral("CSV time unit if the header has none: s|ms|us."),
+      QStringLiteral("UNIT"));
+  const QCommandLineOption gyro_unit(QStringLiteral("gyro-unit"),
+                                     QStringLiteral("CSV gyro unit: rad/s|deg/s."),
+                                     QStringLiteral("UNIT"));
+  const QCommandLineOption acc_unit(QStringLiteral("acc-unit"),
+                                    QStringLiteral("CSV accelerometer unit: m/s2|g."),
+                                    QStringLiteral("UNIT"));
+  const QCommandLineOption mag_unit(QStringLiteral("mag-unit"),
+                                    QStringLiteral("CSV magnetometer unit: uT|nT|G."),
+                                    QStringLiteral("UNIT"));
+  const QCommandLineOption raw_rate(QStringLiteral("raw-rate"),
+                                    QStringLiteral("Raw: text sample rate, Hz (default 100)."),
+                                    QStringLiteral("HZ"), QStringLiteral("100"));
+  const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
+                                 QStringLiteral("Print nothing on success."));
+  parser.addOptions({input, format, calibration, mode, frame, profile, declination, no_gates,
+                     no_mag, out, summary, time_unit, gyro_unit, acc_unit, mag_unit, raw_rate,
+                     quiet});
+  if (const auto code = parseCommandLine(
+          parser, args, kCommand,
+          QStringLiteral("--input FILE [--calibration cal.json] [--mode seed|mekf] "
+                         "[--frame initial|enu|ned] [--profile NAME|FILE] [--no-gates] "
+                         "[--out track.csv] [--summary summary.json]")))
+    return *code;
+  if (!parser.isSet(input))
+    return fail(kCommand, QStringLiteral("--input is required (see --help)"));
+  if (!parser.isSet(out) && !parser.isSet(summary))
+    return fail(kCommand, QStringLiteral("nothing to write: give --out and/or --summary"));
+
+  // Everything is checked before any output file is opened.
+  std::string error;
+  InputOptions in_opt;
+  if (!inputFormatFromName(parser.value(format), &in_opt.format))
+    return fail(kCommand, QStringLiteral("--format must be auto, csv, raw, binary or session"));
+  if (!parseUnitOverrides(parser.value(time_unit), parser.value(gyro_unit), parser.value(acc_unit),
+                          parser.value(mag_unit), &in_opt.units, &error))
+    return fail(kCommand, error);
+  bool ok_number = false;
+  in_opt.raw_sample_rate_hz = parser.value(raw_rate).toDouble(&ok_number);
+  if (!ok_number || !(in_opt.raw_sample_rate_hz > 0.0))
+    return fail(kCommand, QStringLiteral("--raw-rate must be a positive number of Hz"));
+
+  pipeline::PipelineParams params;
+  if (!parseAhrsMode(parser.value(mode), &params.ahrs.mode, &error) ||
+      !parseNavFrame(parser.value(frame), &params.ahrs.frame, &error))
+    return fail(kCommand, error);
+  const double decl_deg = parser.value(declination).toDouble(&ok_number);
+  if (!ok_number || !std::isfinite(decl_deg) || std::abs(decl_deg) > 180.0)
+    return fail(kCommand, QStringLiteral("--declination must be degrees in [-180, 180]"));
+  params.ahrs.declination_rad = decl_deg * kDegToRad;
+  params.ahrs.use_magnetometer = !parser.isSet(no_mag);
+  params.gates_enabled = !parser.isSet(no_gates);
+  const dr::ProfileResult prof = loadProfile(parser.value(profile));
+  if (!prof.ok)
+    return fail(kCommand, prof.error);
+  params.dr = prof.profile.params;
+  bool cal_accepted = true;
+  if (parser.isSet(calibration)) {
+    calib::MagCalibration cal;
+    if (!loadCalibration(parser.value(calibration), &cal, &cal_accepted, &error))
+      return fail(kCommand, error);
+    params.mag_calibration = cal;
+  }
+
+  OutputFile track;
+  if (parser.isSet(out) && !track.open(parser.value(out), &error))
+    return fail(kCommand, error);
+  if (parser.isSet(out))
+    track.write(trackCsvHeader());
+
+  QElapsedTimer clock;
+  clock.start();
+  pipeline::FusionPipeline pipeline(params);
+  TrackStats stats;
+  const bool write_track = parser.isSet(out);
+  InputSink sink;
+  sink.imu = [&](const ImuSample& imu) {
+    const pipeline::FusionSample s = pipeline.processImu(imu);
+    stats.add(s);
+    if (write_track) {
+      appendTrackRow(track.buffer(), s);
+      track.maybeFlush();
+    }
+  };
+  sink.mag = [&](const MagSample& m) { pipeline.processMag(m); };
+  const QString input_path = parser.value(input);
+  const InputSummary in = readSensorInput(input_path, in_opt, sink);
+  if (!in.ok)
+    return fail(kCommand, in.error);
+  if (in.imu_samples == 0)
+    return fail(kCommand, "'" + input_path.toStdString() + "' holds no IMU samples (only " +
+                              std::to_string(in.mag_samples) + " magnetometer samples)");
+  if (write_track && !track.commit(&error))
+    return fail(kCommand, error);
+  const double elapsed_s = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+
+  QStringList problems;
+  if (!stats.everAligned())
+    problems << QStringLiteral("the AHRS never aligned (no static period, or no valid samples)");
+  if (stats.nonFiniteRows() > 0)
+    problems << QStringLiteral("%1 track rows hold NaN/Inf").arg(stats.nonFiniteRows());
+
+  if (parser.isSet(summary)) {
+    QJsonObject s;
+    s[QStringLiteral("command")] = kCommand;
+    s[QStringLiteral("input")] = inputJson(input_path, in);
+    QJsonObject settings = pipelineSettingsJson(params, prof.profile.name);
+    if (parser.isSet(calibration)) {
+      settings[QStringLiteral("calibration_file")] = parser.value(calibration);
+      settings[QStringLiteral("calibration_accepted")] = cal_accepted;
+    }
+    s[QStringLiteral("settings")] = settings;
+    s[QStringLiteral("track")] = stats.toJson();
+    s[QStringLiteral("pipeline")] = pipelineCountersJson(pipeline);
+    if (write_track)
+      s[QStringLiteral("track_file")] = parser.value(out);
+    s[QStringLiteral("processing_s")] = elapsed_s;
+    s[QStringLiteral("quality_ok")] = problems.isEmpty();
+    s[QStringLiteral("problems")] = QJsonArray::fromStringList(problems);
+    const std::string e = writeWholeFile(
+        parser.value(summary), QJsonDocument(s).toJson(QJsonDocument::Indented).toStdString());
+    if (!e.empty())
+      return fail(kCommand, e);
+  }
+
+  QTextStream err(stderr);
+  if (!cal_accepted)
+    err << "sins-studio fuse: note: the calibration was not accepted when it was made\n";
+  if (!in.warnings.empty())
+    err << "sins-studio fuse: note: " << in.bad_rows
+        << " bad rows; first: " << QString::fromStdString(in.warnings.front()) << "\n";
+  if (!parser.isSet(quiet)) {
+    const auto& last = stats.last();
+    QTextStream(stdout) << QStringLiteral(
+                               "fused %1 IMU + %2 magnetometer samples in %3 s (%4, %5)\n"
+                               "final attitude roll %6 pitch %7 yaw %8 deg; position %9, %10, "
+                               "%11 m; distance %12 m\n")
+                               .arg(in.imu_samples)
+                               .arg(in.mag_samples)
+                               .arg(elapsed_s, 0, 'f', 2)
+                               .arg(QString::fromUtf8(ahrs::toString(params.ahrs.mode)),
+                                    QString::fromUtf8(ahrs::toString(params.ahrs.frame)))
+                               .arg(last.ahrs.euler.roll_rad * kRadToDeg, 0, 'f', 2)
+                               .arg(last.ahrs.euler.pitch_rad * kRadToDeg, 0, 'f', 2)
+                               .arg(last.ahrs.euler.yaw_rad * kRadToDeg, 0, 'f', 2)
+                               .arg(last.dr.pos_nav_m.x(), 0, 'f', 3)
+                               .arg(last.dr.pos_nav_m.y(), 0, 'f', 3)
+                               .arg(last.dr.pos_nav_m.z(), 0, 'f', 3)
+                               .arg(last.dr.distance_m, 0, 'f', 3);
+  }
+  if (!problems.isEmpty()) {
+    err << "sins-studio fuse: quality check failed: " << problems.join(QStringLiteral("; "))
+        << "\n";
+    return kExitQualityFailed;
+  }
+  return kExitOk;
+}
+
+}  // namespace sins::headless

@@ -1,0 +1,72 @@
+#include "app/headless/fuse_options.hpp"
+
+#include <QFileInfo>
+
+#include "io/calib/mag_calibration_file.hpp"
+
+namespace sins::headless {
+
+bool parseAhrsMode(const QString& name, ahrs::AhrsMode* mode, std::string* error) {
+  if (name == QLatin1String("seed"))
+    *mode = ahrs::AhrsMode::kSeed;
+  else if (name == QLatin1String("mekf"))
+    *mode = ahrs::AhrsMode::kMekf;
+  else {
+    *error = "--mode must be seed or mekf (got '" + name.toStdString() + "')";
+    return false;
+  }
+  return true;
+}
+
+bool parseNavFrame(const QString& name, ahrs::NavFrame* frame, std::string* error) {
+  if (name == QLatin1String("initial"))
+    *frame = ahrs::NavFrame::kInitialBody;
+  else if (name == QLatin1String("enu"))
+    *frame = ahrs::NavFrame::kEnu;
+  else if (name == QLatin1String("ned"))
+    *frame = ahrs::NavFrame::kNed;
+  else {
+    *error = "--frame must be initial, enu or ned (got '" + name.toStdString() + "')";
+    return false;
+  }
+  return true;
+}
+
+dr::ProfileResult loadProfile(const QString& name_or_file) {
+  const std::string name = name_or_file.toStdString();
+  dr::ProfileResult r = dr::builtinProfile(name);
+  if (r.ok)
+    return r;
+  QString spaced = name_or_file;
+  spaced.replace(QLatin1Char('_'), QLatin1Char(' '));
+  dr::ProfileResult alt = dr::builtinProfile(spaced.toStdString());
+  if (alt.ok)
+    return alt;
+  if (QFileInfo(name_or_file).isFile())
+    return dr::loadProfileFile(name);
+  r.error =
+      "--profile '" + name + "' is neither a profile file nor a built-in profile (" + r.error + ")";
+  return r;
+}
+
+bool loadCalibration(const QString& path, calib::MagCalibration* calibration, bool* accepted,
+                     std::string* error) {
+  if (!QFileInfo(path).isFile()) {
+    *error = "cannot open calibration '" + path.toStdString() + "': no such file";
+    return false;
+  }
+  const io::MagCalibrationFileResult r = io::readMagCalibrationJsonFile(path);
+  if (!r.ok) {
+    std::string text = r.error;
+    for (char& c : text)
+      if (c == '\n')
+        c = ';';
+    *error = "calibration '" + path.toStdString() + "' is invalid: " + text;
+    return false;
+  }
+  *calibration = r.record.calibration;
+  *accepted = r.record.accepted;
+  return true;
+}
+
+}  // namespace sins::headless

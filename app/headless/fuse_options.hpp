@@ -1,0 +1,24 @@
+#pragma once
+// Options shared by `fuse` and `demo`: AHRS mode and frame, DR profile, gates, calibration.
+#include <QString>
+
+#include <string>
+
+#include "core/dr/profile.hpp"
+#include "core/pipeline/fusion_pipeline.hpp"
+
+namespace sins::headless {
+
+/// "seed"|"mekf" and "initial"|"enu"|"ned"; false with *error for anything else.
+bool parseAhrsMode(const QString& name, ahrs::AhrsMode* mode, std::string* error);
+bool parseNavFrame(const QString& name, ahrs::NavFrame* frame, std::string* error);
+
+/// A built-in profile by name ("lab floor", "lab_floor", "carpet", "cart", "foot-mounted") or a
+/// profile file. ok == false with the reason (listing the built-in names) otherwise.
+dr::ProfileResult loadProfile(const QString& name_or_file);
+
+/// Reads a calibration JSON file (validated). False with *error naming the file.
+bool loadCalibration(const QString& path, calib::MagCalibration* calibration, bool* accepted,
+                     std::string* error);
+
+}  // namespace sins::headless

@@ -1,0 +1,222 @@
+// `sins-studio --headless monitor`: io's SerialSource (reconnects by itself) feeding a stream
+// decoder that detects the format (binary wire frames, Raw: text or CSV text), the fusion
+// pipeline for the attitude, and optionally the session recorder (the raw bytes, for replay and
+// for calibrate/fuse --input).
+#include "app/headless/monitor_command.hpp"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QTextStream>
+#include <QTimer>
+
+#include <atomic>
+#include <csignal>
+#include <variant>
+
+#include "app/headless/command_support.hpp"
+#include "app/headless/fuse_options.hpp"
+#include "app/headless/headless.hpp"
+#include "core/pipeline/fusion_pipeline.hpp"
+#include "io/record/recorder.hpp"
+#include "io/record/session_format.hpp"
+#include "io/serial/serial_source.hpp"
+#include "io/wire/stream_decoder.hpp"
+
+namespace sins::headless {
+namespace {
+
+const QString kCommand = QStringLiteral("monitor");
+
+// Set by SIGINT/SIGTERM (a signal handler can only touch a lock-free atomic); polled by a timer.
+std::atomic<bool> g_stop_requested{false};
+extern "C" void onStopSignal(int) {
+  g_stop_requested = true;
+}
+
+struct Totals {
+  std::uint64_t imu = 0;
+  std::uint64_t mag = 0;
+};
+
+}  // namespace
+
+int runMonitor(const QStringList& args) {
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral(
+      "Connect to the device on a serial port (or a pseudo-terminal such as sins-sim --pty),\n"
+      "print the sample rates, losses, CRC errors and the current attitude once per second, and\n"
+      "record the byte stream to a session file if asked. Stops after --duration or on Ctrl-C.\n"
+      "Exit codes: 0 data received, 1 error (port, recording, or no data at all)."));
+  const QCommandLineOption port({QStringLiteral("p"), QStringLiteral("port")},
+                                QStringLiteral("Serial device (/dev/ttyUSB0, ttyACM0, a pty)."),
+                                QStringLiteral("DEVICE"));
+  const QCommandLineOption baud(QStringLiteral("baud"),
+                                QStringLiteral("Baud rate (default 921600)."), QStringLiteral("N"),
+                                QStringLiteral("921600"));
+  const QCommandLineOption duration(QStringLiteral("duration"),
+                                    QStringLiteral("Stop after S seconds (default: until Ctrl-C)."),
+                                    QStringLiteral("S"));
+  const QCommandLineOption record(QStringLiteral("record"),
+                                  QStringLiteral("Record the byte stream to a session file."),
+                                  QStringLiteral("FILE"));
+  const QCommandLineOption calibration(QStringLiteral("calibration"),
+                                       QStringLiteral("Magnetometer calibration JSON."),
+                                       QStringLiteral("cal.json"));
+  parser.addOptions({port, baud, duration, record, calibration});
+  if (const auto code = parseCommandLine(
+          parser, args, kCommand,
+          QStringLiteral("--port DEVICE [--baud N] [--duration S] [--record FILE]")))
+    return *code;
+  if (!parser.isSet(port))
+    return fail(kCommand, QStringLiteral("--port is required (see --help)"));
+  bool ok_number = false;
+  io::SerialSettings settings;
+  settings.port = parser.value(port);
+  settings.baud_rate = parser.value(baud).toInt(&ok_number);
+  if (!ok_number || settings.baud_rate <= 0)
+    return fail(kCommand, QStringLiteral("--baud must be a positive integer"));
+  double duration_s = 0.0;
+  if (parser.isSet(duration)) {
+    duration_s = parser.value(duration).toDouble(&ok_number);
+    if (!ok_number || !(duration_s > 0.0))
+      return fail(kCommand, QStringLiteral("--duration must be a positive number of seconds"));
+  }
+  pipeline::PipelineParams params;
+  if (parser.isSet(calibration)) {
+    calib::MagCalibration cal;
+    bool accepted = true;
+    std::string error;
+    if (!loadCalibration(parser.value(calibration), &cal, &accepted, &error))
+      return fail(kCommand, error);
+    params.mag_calibration = cal;
+  }
+
+  io::SerialSource source(settings);
+  source.setDecoding(false);  // decoded here, with format detection
+  wire::StreamDecoder decoder;
+  pipeline::FusionPipeline fusion(params);
+  pipeline::FusionSample last;
+  bool have_attitude = false;
+  Totals totals, at_last_report;
+  std::vector<wire::Event> events;
+  io::Recorder recorder;
+  QString fatal;
+
+  QObject::connect(&source, &io::DataSource::bytesReceived, [&](const QByteArray& chunk) {
+    events.clear();
+    decoder.feed(reinterpret_cast<const std::uint8_t*>(chunk.constData()),
+                 static_cast<std::size_t>(chunk.size()), events);
+    for (const wire::Event& e : events) {
+      if (const auto* imu = std::get_if<wire::ImuEvent>(&e)) {
+        ++totals.imu;
+        last = fusion.processImu(imu->sample);
+        have_attitude = true;
+      } else if (const auto* mag = std::get_if<wire::MagEvent>(&e)) {
+        ++totals.mag;
+        fusion.processMag(mag->sample);
+      }
+    }
+  });
+  source.start();
+  if (source.state() == io::SourceState::Error)
+    return fail(kCommand, source.stateReason());
+  // Link changes (lost, reconnecting, stalled) are worth a line each once we are running.
+  QObject::connect(&source, &io::DataSource::stateChanged,
+                   [&](io::SourceState state, const QString& reason) {
+                     QTextStream(stderr) << "sins-studio monitor: " << io::sourceStateName(state)
+                                         << ": " << reason << "\n";
+                   });
+
+  const QString record_path = parser.value(record);
+  if (parser.isSet(record)) {
+    if (!recorder.start(record_path, io::makeSessionHeader(QLatin1String(io::kStreamFormatAuto),
+                                                           source.description())))
+      return fail(kCommand, "cannot record to '" + record_path.toStdString() +
+                                "': " + recorder.error().toStdString());
+    QObject::connect(&source, &io::DataSource::bytesReceived, &recorder, &io::Recorder::append);
+    QObject::connect(&recorder, &io::Recorder::recordingFailed, [&](const QString& why) {
+      fatal = QStringLiteral("recording failed: %1").arg(why);
+      QCoreApplication::quit();
+    });
+  }
+
+  QTextStream cout(stdout);
+  QElapsedTimer clock;
+  clock.start();
+  QTimer report;
+  double last_report_s = 0.0;
+  QObject::connect(&report, &QTimer::timeout, [&] {
+    const double now_s = static_cast<double>(clock.elapsed()) * 1e-3;
+    const double dt = std::max(1e-3, now_s - last_report_s);
+    const wire::DecoderCounters c = decoder.counters();
+    cout << QStringLiteral("t %1 s  %2  imu %3 Hz  mag %4 Hz  lost %5  crc %6  garbage %7 B")
+                .arg(now_s, 0, 'f', 1)
+                .arg(QString::fromUtf8(wire::toString(decoder.format())))
+                .arg(static_cast<double>(totals.imu - at_last_report.imu) / dt, 0, 'f', 1)
+                .arg(static_cast<double>(totals.mag - at_last_report.mag) / dt, 0, 'f', 1)
+                .arg(c.lost_samples)
+                .arg(c.crc_errors)
+                .arg(c.garbage_bytes);
+    if (have_attitude && last.ahrs.aligned)
+      cout << QStringLiteral("  roll %1 pitch %2 yaw %3 deg")
+                  .arg(last.ahrs.euler.roll_rad * kRadToDeg, 0, 'f', 2)
+                  .arg(last.ahrs.euler.pitch_rad * kRadToDeg, 0, 'f', 2)
+                  .arg(last.ahrs.euler.yaw_rad * kRadToDeg, 0, 'f', 2);
+    else if (have_attitude)
+      cout << "  aligning";
+    cout << "\n";
+    cout.flush();
+    at_last_report = totals;
+    last_report_s = now_s;
+  });
+  report.start(1000);
+  QTimer stop_poll;
+  QObject::connect(&stop_poll, &QTimer::timeout, [&] {
+    if (g_stop_requested)
+      QCoreApplication::quit();
+  });
+  stop_poll.start(50);
+  g_stop_requested = false;
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
+  if (duration_s > 0.0)
+    QTimer::singleShot(static_cast<int>(duration_s * 1000.0), [] { QCoreApplication::quit(); });
+  QCoreApplication::exec();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  source.stop();
+
+  const bool recorded = parser.isSet(record);
+  const bool record_ok = !recorded || recorder.stop();
+  const wire::DecoderCounters c = decoder.counters();
+  const double total_s = static_cast<double>(clock.elapsed()) * 1e-3;
+  cout << QStringLiteral(
+              "total: %1 s, %2 bytes, %3 IMU + %4 magnetometer samples, lost %5, "
+              "crc errors %6, format %7")
+              .arg(total_s, 0, 'f', 1)
+              .arg(c.bytes)
+              .arg(totals.imu)
+              .arg(totals.mag)
+              .arg(c.lost_samples)
+              .arg(c.crc_errors)
+              .arg(QString::fromUtf8(wire::toString(decoder.format())));
+  if (recorded)
+    cout << ", recorded " << recorder.bytesWritten() << " bytes to " << record_path;
+  cout << "\n";
+  cout.flush();
+  if (!fatal.isEmpty())
+    return fail(kCommand, fatal);
+  if (!record_ok)
+    return fail(kCommand, "recording failed: " + recorder.error().toStdString());
+  if (totals.imu == 0 && totals.mag == 0) {
+    if (recorded && c.bytes == 0)
+      QFile::remove(record_path);  // nothing was recorded: leave nothing behind
+    return fail(kCommand, QStringLiteral("no samples received from %1 in %2 s")
+                              .arg(settings.port)
+                              .arg(total_s, 0, 'f', 1));
+  }
+  return kExitOk;
+}
+
+}  // namespace sins::headless

@@ -1,0 +1,157 @@
+#include "app/headless/track_writer.hpp"
+
+#include <QJsonArray>
+
+#include <charconv>
+#include <cmath>
+
+#include "app/headless/command_support.hpp"
+
+namespace sins::headless {
+namespace {
+
+void add(std::string& out, double v, int decimals) {
+  appendFixed(out, v, decimals);
+  out += ',';
+}
+
+void addInt(std::string& out, unsigned v) {
+  char buf[16];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+  out += ',';
+}
+
+QJsonArray vec(const Eigen::Vector3d& v) {
+  return QJsonArray{v.x(), v.y(), v.z()};
+}
+
+bool finiteSample(const pipeline::FusionSample& s) {
+  return std::isfinite(s.t_s) && s.ahrs.q_nav_body.coeffs().allFinite() &&
+         s.ahrs.gyro_bias_rad_s.allFinite() && s.dr.pos_nav_m.allFinite() &&
+         s.dr.vel_nav_m_s.allFinite();
+}
+
+}  // namespace
+
+std::string trackCsvHeader() {
+  return "t,qw,qx,qy,qz,roll,pitch,yaw,c11,c12,c13,c21,c22,c23,c31,c32,c33,px,py,pz,vx,vy,vz,"
+         "aligned,dr_active,acc_gate,mag_gate,acc_used,mag_used,at_rest,zupt,zupt_rules,bgx,bgy,"
+         "bgz\n";
+}
+
+void appendTrackRow(std::string& out, const pipeline::FusionSample& s) {
+  const auto& a = s.ahrs;
+  add(out, s.t_s, 6);
+  add(out, a.q_nav_body.w(), 9);
+  add(out, a.q_nav_body.x(), 9);
+  add(out, a.q_nav_body.y(), 9);
+  add(out, a.q_nav_body.z(), 9);
+  add(out, a.euler.roll_rad * kRadToDeg, 4);
+  add(out, a.euler.pitch_rad * kRadToDeg, 4);
+  add(out, a.euler.yaw_rad * kRadToDeg, 4);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      add(out, a.C_nav_body(r, c), 9);
+  for (int i = 0; i < 3; ++i)
+    add(out, s.dr.pos_nav_m[i], 6);
+  for (int i = 0; i < 3; ++i)
+    add(out, s.dr.vel_nav_m_s[i], 6);
+  addInt(out, a.aligned ? 1u : 0u);
+  addInt(out, s.dr_active ? 1u : 0u);
+  addInt(out, static_cast<unsigned>(a.acc_gate));
+  addInt(out, static_cast<unsigned>(a.mag_gate));
+  addInt(out, a.acc_used ? 1u : 0u);
+  addInt(out, a.mag_used ? 1u : 0u);
+  addInt(out, a.at_rest ? 1u : 0u);
+  addInt(out, s.dr.zupt ? 1u : 0u);
+  addInt(out, s.dr.zupt_rules);
+  add(out, a.gyro_bias_rad_s.x(), 9);
+  add(out, a.gyro_bias_rad_s.y(), 9);
+  appendFixed(out, a.gyro_bias_rad_s.z(), 9);
+  out += '\n';
+}
+
+void TrackStats::add(const pipeline::FusionSample& s) {
+  if (rows_ == 0)
+    t_first_s_ = s.t_s;
+  ++rows_;
+  if (!finiteSample(s))
+    ++non_finite_rows_;
+  if (!s.ahrs.input_ok)
+    ++input_rejected_rows_;
+  if (s.dr.zupt)
+    ++zupt_rows_;
+  if (s.ahrs.aligned && !aligned_) {
+    aligned_ = true;
+    aligned_at_rest_ = s.ahrs.aligned_at_rest;
+    t_aligned_s_ = s.t_s;
+  }
+  if (s.dr_active && std::isfinite(s.dr.vel_nav_m_s.norm()))
+    max_speed_m_s_ = std::max(max_speed_m_s_, s.dr.vel_nav_m_s.norm());
+  last_ = s;
+}
+
+QJsonObject TrackStats::toJson() const {
+  QJsonObject o;
+  o[QStringLiteral("rows")] = static_cast<double>(rows_);
+  o[QStringLiteral("non_finite_rows")] = static_cast<double>(non_finite_rows_);
+  o[QStringLiteral("input_rejected_rows")] = static_cast<double>(input_rejected_rows_);
+  o[QStringLiteral("t_first_s")] = t_first_s_;
+  o[QStringLiteral("t_last_s")] = last_.t_s;
+  o[QStringLiteral("aligned")] = aligned_;
+  o[QStringLiteral("aligned_at_rest")] = aligned_at_rest_;
+  if (aligned_)
+    o[QStringLiteral("t_aligned_s")] = t_aligned_s_;
+  const auto& e = last_.ahrs.euler;
+  o[QStringLiteral("final_roll_pitch_yaw_deg")] =
+      QJsonArray{e.roll_rad * kRadToDeg, e.pitch_rad * kRadToDeg, e.yaw_rad * kRadToDeg};
+  const auto& q = last_.ahrs.q_nav_body;
+  o[QStringLiteral("final_q_nav_body_wxyz")] = QJsonArray{q.w(), q.x(), q.y(), q.z()};
+  o[QStringLiteral("final_gyro_bias_rad_s")] = vec(last_.ahrs.gyro_bias_rad_s);
+  o[QStringLiteral("final_position_m")] = vec(last_.dr.pos_nav_m);
+  o[QStringLiteral("final_velocity_m_s")] = vec(last_.dr.vel_nav_m_s);
+  o[QStringLiteral("distance_m")] = last_.dr.distance_m;
+  o[QStringLiteral("max_speed_m_s")] = max_speed_m_s_;
+  o[QStringLiteral("zupt_fraction")] =
+      rows_ == 0 ? 0.0 : static_cast<double>(zupt_rows_) / static_cast<double>(rows_);
+  return o;
+}
+
+QJsonObject pipelineCountersJson(const pipeline::FusionPipeline& p) {
+  const auto& c = p.counters();
+  const auto& a = p.ahrs().counters();
+  const auto n = [](std::uint64_t v) { return static_cast<double>(v); };
+  QJsonObject o;
+  o[QStringLiteral("imu_samples")] = n(c.imu_samples);
+  o[QStringLiteral("mag_samples")] = n(c.mag_samples);
+  o[QStringLiteral("imu_rejected")] = n(c.imu_rejected);
+  o[QStringLiteral("mag_rejected")] = n(c.mag_rejected);
+  o[QStringLiteral("dr_samples")] = n(c.dr_samples);
+  o[QStringLiteral("dr_rejected")] = n(c.dr_rejected);
+  o[QStringLiteral("zupt_samples")] = n(c.zupt_samples);
+  o[QStringLiteral("imu_gaps")] = n(a.imu_gaps);
+  o[QStringLiteral("acc_used")] = n(a.acc_used);
+  o[QStringLiteral("acc_rejected")] = n(a.acc_rejected);
+  o[QStringLiteral("mag_used")] = n(a.mag_used);
+  o[QStringLiteral("mag_rejected_norm")] = n(a.mag_rejected_norm);
+  o[QStringLiteral("mag_rejected_dip")] = n(a.mag_rejected_dip);
+  o[QStringLiteral("mag_holdoff")] = n(a.mag_holdoff);
+  o[QStringLiteral("mag_rejected_innovation")] = n(a.mag_rejected_innovation);
+  o[QStringLiteral("mag_stale")] = n(a.mag_stale);
+  o[QStringLiteral("rest_samples")] = n(a.rest_samples);
+  return o;
+}
+
+QJsonObject pipelineSettingsJson(const pipeline::PipelineParams& p, const std::string& profile) {
+  QJsonObject o;
+  o[QStringLiteral("mode")] = QString::fromUtf8(ahrs::toString(p.ahrs.mode));
+  o[QStringLiteral("frame")] = QString::fromUtf8(ahrs::toString(p.ahrs.frame));
+  o[QStringLiteral("gates")] = p.gates_enabled && p.ahrs.gates_enabled;
+  o[QStringLiteral("declination_deg")] = p.ahrs.declination_rad * kRadToDeg;
+  o[QStringLiteral("dr_profile")] = QString::fromStdString(profile);
+  o[QStringLiteral("mag_calibration")] = p.mag_calibration.has_value();
+  return o;
+}
+
+}  // namespace sins::headless

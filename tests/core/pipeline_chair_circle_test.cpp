@@ -1,0 +1,203 @@
+// The fusion pipeline (calibration -> AHRS -> dead reckoning) on the simulator: a magnetometer
+// calibration fitted on the calibration tumble, then the chair circle with every ADIS16470 and
+// RM3100 error (hard/soft iron included). Attitude and track are compared with the truth in the
+// pipeline's own navigation frame; prints the figures and asserts the AHRS and DR issues' bars.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/calib/mag_calibration.hpp"
+#include "core/dr/profile.hpp"
+#include "core/pipeline/fusion_pipeline.hpp"
+#include "core/sim/simulator.hpp"
+
+namespace sins::pipeline {
+namespace {
+
+constexpr std::uint64_t kSeed = 7;
+
+sim::DeviceConfig device() {
+  sim::DeviceConfig d;  // every sensor error, default hard and soft iron
+  d.burst32 = true;
+  return d;
+}
+
+calib::MagCalibration tumbleCalibration() {
+  const auto rec = sim::simulate(sim::scenarioDefaults("calibration-tumble"), device(), kSeed);
+  EXPECT_TRUE(rec.ok) << rec.error;
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& m : rec.mag)
+    points.push_back(m.mag_sensor_uT);
+  const auto fit = calib::calibrateMagnetometer(points);
+  EXPECT_TRUE(fit.ok) << fit.error;
+  EXPECT_TRUE(fit.acceptance.accepted);
+  return fit.calibration;
+}
+
+struct RunErrors {
+  double attitude_rms_deg = 0.0;
+  double heading_rms_deg = 0.0;
+  double final_track_m = 0.0;
+  double max_track_m = 0.0;
+  double distance_m = 0.0;
+  double t_dr_start_s = -1.0;
+  std::uint64_t zupt = 0;
+  double finalPercent() const { return 100.0 * final_track_m / distance_m; }
+};
+
+/// Runs the pipeline over a recording (magnetometer samples fed in time order before the IMU
+/// sample at or after them) and compares with the truth in the pipeline's navigation frame.
+RunErrors run(const sim::Recording& rec, const PipelineParams& params) {
+  FusionPipeline pipeline(params);
+  RunErrors e;
+  std::size_t next_mag = 0;
+  double sum_sq = 0.0, sum_sq_heading = 0.0;
+  std::size_t n = 0;
+  bool started = false;
+  Quat q_nav_world = Quat::Identity();
+  Eigen::Vector3d pos0_world = Eigen::Vector3d::Zero();
+  Eigen::Vector3d truth_prev = Eigen::Vector3d::Zero();
+  Eigen::Vector3d diff = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < rec.imu.size(); ++i) {
+    while (next_mag < rec.mag.size() && rec.mag[next_mag].t_s <= rec.imu[i].t_s)
+      pipeline.processMag(rec.mag[next_mag++]);
+    const FusionSample s = pipeline.processImu(rec.imu[i]);
+    const sim::TruthSample& truth = rec.truth[i];
+    if (!s.ahrs.aligned)
+      continue;
+    if (!started) {
+      started = true;
+      e.t_dr_start_s = s.t_s;
+      EXPECT_TRUE(s.dr_active);
+      // The initial body frame is the body at the end of the (static) alignment.
+      if (params.ahrs.frame == ahrs::NavFrame::kInitialBody)
+        q_nav_world = truth.q_world_body.conjugate();
+      pos0_world = truth.pos_world_m;
+    }
+    const Quat q_truth = q_nav_world * truth.q_world_body;
+    const double err = angleBetween(s.ahrs.q_nav_body, q_truth);
+    sum_sq += err * err;
+    const EulerZyx et = eulerFromDcm(dcmFromQuat(q_truth));
+    double dyaw = s.ahrs.euler.yaw_rad - et.yaw_rad;
+    dyaw = std::remainder(dyaw, 2.0 * kPi);
+    sum_sq_heading += dyaw * dyaw;
+    ++n;
+    const Eigen::Vector3d truth_nav = q_nav_world * (truth.pos_world_m - pos0_world);
+    e.distance_m += (truth_nav - truth_prev).head<2>().norm();
+    truth_prev = truth_nav;
+    diff = s.dr.pos_nav_m - truth_nav;
+    e.max_track_m = std::max(e.max_track_m, diff.head<2>().norm());
+  }
+  e.final_track_m = diff.head<2>().norm();
+  e.attitude_rms_deg = std::sqrt(sum_sq / std::max<std::size_t>(n, 1)) * kRadToDeg;
+  e.heading_rms_deg = std::sqrt(sum_sq_heading / std::max<std::size_t>(n, 1)) * kRadToDeg;
+  e.zupt = pipeline.counters().zupt_samples;
+  EXPECT_EQ(pipeline.counters().imu_samples, rec.imu.size());
+  EXPECT_EQ(pipeline.counters().mag_samples, next_mag);
+  EXPECT_EQ(pipeline.counters().imu_rejected, 0u);
+  return e;
+}
+
+PipelineParams params(ahrs::AhrsMode mode, ahrs::NavFrame frame,
+                      const std::optional<calib::MagCalibration>& cal) {
+  PipelineParams p;
+  p.ahrs.mode = mode;
+  p.ahrs.frame = frame;
+  p.dr = dr::builtinProfile("lab floor").profile.params;  // rules + ZUPT + body-bias baseline
+  p.mag_calibration = cal;
+  return p;
+}
+
+void print(const char* what, const RunErrors& e) {
+  std::printf(
+      "[pipeline] %-34s attitude RMS %.3f deg (heading %.3f), track final %.3f m = %.2f %% of "
+      "%.2f m (max %.3f m), DR from %.2f s, ZUPT %llu\n",
+      what, e.attitude_rms_deg, e.heading_rms_deg, e.final_track_m, e.finalPercent(), e.distance_m,
+      e.max_track_m, e.t_dr_start_s, static_cast<unsigned long long>(e.zupt));
+}
+
+class PipelineChairCircle : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    calibration_ = new calib::MagCalibration(tumbleCalibration());
+    recording_ =
+        new sim::Recording(sim::simulate(sim::scenarioDefaults("chair-circle"), device(), kSeed));
+  }
+  static void TearDownTestSuite() {
+    delete calibration_;
+    delete recording_;
+  }
+  static calib::MagCalibration* calibration_;
+  static sim::Recording* recording_;
+};
+calib::MagCalibration* PipelineChairCircle::calibration_ = nullptr;
+sim::Recording* PipelineChairCircle::recording_ = nullptr;
+
+TEST_F(PipelineChairCircle, MekfEnuWithinBars) {
+  ASSERT_TRUE(recording_->ok) << recording_->error;
+  const auto e =
+      run(*recording_, params(ahrs::AhrsMode::kMekf, ahrs::NavFrame::kEnu, *calibration_));
+  print("mekf enu, tumble calibration", e);
+  EXPECT_NEAR(e.distance_m, 12.42, 0.05);
+  EXPECT_GT(e.t_dr_start_s, 1.9);  // after the 2 s alignment
+  EXPECT_LT(e.t_dr_start_s, 3.0);
+  EXPECT_LT(e.attitude_rms_deg, 1.5);
+  EXPECT_LT(e.finalPercent(), 5.0);
+  EXPECT_GT(e.zupt, 0u);
+}
+
+TEST_F(PipelineChairCircle, MekfInitialBodyFrameWithinBars) {
+  ASSERT_TRUE(recording_->ok) << recording_->error;
+  const auto e =
+      run(*recording_, params(ahrs::AhrsMode::kMekf, ahrs::NavFrame::kInitialBody, *calibration_));
+  print("mekf initial, tumble calibration", e);
+  EXPECT_LT(e.attitude_rms_deg, 1.5);
+  EXPECT_LT(e.finalPercent(), 5.0);
+}
+
+TEST_F(PipelineChairCircle, MekfNedWithinBars) {
+  ASSERT_TRUE(recording_->ok) << recording_->error;
+  // NED truth: rotate the ENU world by x<->y, z -> -z.
+  const auto e_enu =
+      run(*recording_, params(ahrs::AhrsMode::kMekf, ahrs::NavFrame::kEnu, *calibration_));
+  FusionPipeline ned(params(ahrs::AhrsMode::kMekf, ahrs::NavFrame::kNed, *calibration_));
+  FusionPipeline enu(params(ahrs::AhrsMode::kMekf, ahrs::NavFrame::kEnu, *calibration_));
+  std::size_t next_mag = 0;
+  FusionSample s_ned, s_enu;
+  for (const auto& imu : recording_->imu) {
+    while (next_mag < recording_->mag.size() && recording_->mag[next_mag].t_s <= imu.t_s) {
+      ned.processMag(recording_->mag[next_mag]);
+      enu.processMag(recording_->mag[next_mag++]);
+    }
+    s_ned = ned.processImu(imu);
+    s_enu = enu.processImu(imu);
+  }
+  // Same track, expressed in NED: (n, e) = (y_enu, x_enu).
+  std::printf("[pipeline] final position enu (%.3f, %.3f) ned (%.3f, %.3f) m\n",
+              s_enu.dr.pos_nav_m.x(), s_enu.dr.pos_nav_m.y(), s_ned.dr.pos_nav_m.x(),
+              s_ned.dr.pos_nav_m.y());
+  EXPECT_NEAR(s_ned.dr.pos_nav_m.x(), s_enu.dr.pos_nav_m.y(), 0.05 * e_enu.distance_m);
+  EXPECT_NEAR(s_ned.dr.pos_nav_m.y(), s_enu.dr.pos_nav_m.x(), 0.05 * e_enu.distance_m);
+}
+
+TEST_F(PipelineChairCircle, SeedReported) {
+  ASSERT_TRUE(recording_->ok) << recording_->error;
+  const auto e =
+      run(*recording_, params(ahrs::AhrsMode::kSeed, ahrs::NavFrame::kEnu, *calibration_));
+  print("seed enu, tumble calibration", e);
+  EXPECT_LT(e.attitude_rms_deg, 5.0);  // the AHRS issue's bar for the seed filter
+}
+
+TEST_F(PipelineChairCircle, UncalibratedMagnetometerIsWorse) {
+  ASSERT_TRUE(recording_->ok) << recording_->error;
+  const auto cal =
+      run(*recording_, params(ahrs::AhrsMode::kMekf, ahrs::NavFrame::kEnu, *calibration_));
+  const auto raw =
+      run(*recording_, params(ahrs::AhrsMode::kMekf, ahrs::NavFrame::kEnu, std::nullopt));
+  print("mekf enu, no calibration", raw);
+  EXPECT_GT(raw.heading_rms_deg, 2.0 * cal.heading_rms_deg);
+}
+
+}  // namespace
+}  // namespace sins::pipeline

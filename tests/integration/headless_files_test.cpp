@@ -1,0 +1,138 @@
+// calibrate and fuse on files: the simulated tumble and chair circle (sins-sim CSV + truth), the
+// real recordings in the shared data folder, and the demo.
+#include <gtest/gtest.h>
+
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+
+#include <cstdio>
+
+#include "io/calib/mag_calibration_file.hpp"
+#include "tests/integration/headless_test_support.hpp"
+
+namespace sins::headless::test {
+namespace {
+
+QJsonObject readJson(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly))
+    return {};
+  return QJsonDocument::fromJson(f.readAll()).object();
+}
+
+QString sharedFile(const char* name) {
+  return QStringLiteral(SINS_SHARED_DATA_DIR "/") + QLatin1String(name);
+}
+
+TEST(HeadlessFiles, CalibrateSimulatedTumbleAndFuseChairCircle) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const QString tumble = dir.filePath("tumble.csv"), chair = dir.filePath("chair.csv"),
+                truth = dir.filePath("truth.csv"), cal = dir.filePath("cal.json"),
+                track = dir.filePath("track.csv"), summary = dir.filePath("summary.json");
+  ASSERT_EQ(runSim({"--scenario", "calibration-tumble", "--seed", "3", "--out", tumble}).exit_code,
+            0);
+  const RunResult c = runStudio({"calibrate", "--input", tumble, "--out", cal, "--c-header",
+                                 dir.filePath("cal.h"), "--ini", dir.filePath("cal.ini")});
+  std::printf("%s", c.out.toStdString().c_str());
+  ASSERT_EQ(c.exit_code, 0) << c.err.toStdString();
+  EXPECT_TRUE(c.out.contains("verdict: ACCEPTED"));
+  const io::MagCalibrationFileResult read = io::readMagCalibrationJsonFile(cal);
+  ASSERT_TRUE(read.ok) << read.error;
+  // The simulator's default hard iron (sensor frame), uT.
+  EXPECT_LT((read.record.calibration.hard_iron_uT - Eigen::Vector3d(25.0, -15.0, 10.0)).norm(),
+            1.0);
+  EXPECT_TRUE(QFile::exists(dir.filePath("cal.h")));
+  EXPECT_TRUE(QFile::exists(dir.filePath("cal.ini")));
+
+  ASSERT_EQ(runSim({"--scenario", "chair-circle", "--seed", "4", "--out", chair, "--truth", truth})
+                .exit_code,
+            0);
+  const RunResult f = runStudio(
+      {"fuse", "--input", chair, "--calibration", cal, "--out", track, "--summary", summary});
+  std::printf("%s", f.out.toStdString().c_str());
+  ASSERT_EQ(f.exit_code, 0) << f.err.toStdString();
+  const TrackErrors e =
+      compareWithTruth(readCsv(track.toStdString()), readCsv(truth.toStdString()));
+  std::printf(
+      "[headless] fuse chair-circle CSV: attitude RMS %.3f deg, track final %.3f m = "
+      "%.2f %% of %.2f m (max %.3f m), %zu rows compared\n",
+      e.attitude_rms_deg, e.final_track_m, e.finalPercent(), e.distance_m, e.max_track_m,
+      e.compared);
+  EXPECT_GT(e.compared, 15000u);
+  EXPECT_LT(e.attitude_rms_deg, 1.5);
+  EXPECT_LT(e.finalPercent(), 5.0);
+  const QJsonObject s = readJson(summary);
+  EXPECT_EQ(s["track"].toObject()["non_finite_rows"].toDouble(), 0.0);
+  EXPECT_TRUE(s["quality_ok"].toBool());
+}
+
+TEST(HeadlessFiles, CalibrateRealHmc5883lFullSphere) {
+  const QString input = sharedFile("hmc5883l_full_sphere.csv");
+  if (!QFile::exists(input))
+    GTEST_SKIP() << input.toStdString() << " not present";
+  QTemporaryDir dir;
+  const QString cal = dir.filePath("cal.json");
+  const RunResult r = runStudio({"calibrate", "--input", input, "--out", cal});
+  std::printf("%s", r.out.toStdString().c_str());
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 2) << r.err.toStdString();
+  EXPECT_TRUE(r.out.contains("verdict: "));
+  const io::MagCalibrationFileResult read = io::readMagCalibrationJsonFile(cal);
+  ASSERT_TRUE(read.ok) << read.error;
+  EXPECT_EQ(read.record.accepted, r.exit_code == 0);
+  // A full sphere of a real Earth field: the field strength is plausible and the fit is tight.
+  EXPECT_GT(read.record.calibration.field_uT, 22.0);
+  EXPECT_LT(read.record.calibration.field_uT, 67.0);
+  EXPECT_EQ(read.record.metrics.sample_count, 8190u);
+}
+
+TEST(HeadlessFiles, FuseRealFusionSensorData) {
+  const QString input = sharedFile("fusion_sensor_data.csv");
+  if (!QFile::exists(input))
+    GTEST_SKIP() << input.toStdString() << " not present";
+  QTemporaryDir dir;
+  const QString track = dir.filePath("track.csv"), summary = dir.filePath("summary.json");
+  const RunResult r = runStudio({"fuse", "--input", input, "--out", track, "--summary", summary});
+  std::printf("%s%s", r.out.toStdString().c_str(), r.err.toStdString().c_str());
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 2) << r.err.toStdString();
+  ASSERT_TRUE(QFile::exists(summary));
+  const QJsonObject s = readJson(summary);
+  EXPECT_EQ(s["input"].toObject()["imu_samples"].toDouble(), 13514.0);
+  EXPECT_EQ(s["track"].toObject()["non_finite_rows"].toDouble(), 0.0);
+  EXPECT_TRUE(s["track"].toObject()["aligned"].toBool());
+  const Csv t = readCsv(track.toStdString());
+  ASSERT_EQ(t.rows.size(), 13514u);
+  for (const auto& row : t.rows)
+    for (double v : row)
+      ASSERT_TRUE(std::isfinite(v));
+  // Units from the header: at rest at the start the accelerometer reads ~1 g, so the AHRS is
+  // level there (roll, pitch within a few degrees).
+  const int roll = t.column("roll"), pitch = t.column("pitch"), aligned = t.column("aligned");
+  for (const auto& row : t.rows) {
+    if (row[aligned] > 0.5) {
+      EXPECT_LT(std::abs(row[roll]), 5.0);
+      EXPECT_LT(std::abs(row[pitch]), 5.0);
+      break;
+    }
+  }
+}
+
+TEST(HeadlessFiles, DemoEndToEnd) {
+  QTemporaryDir dir;
+  const RunResult r = runStudio({"demo", "--out-dir", dir.filePath("demo")});
+  std::printf("%s", r.out.toStdString().c_str());
+  ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
+  const QJsonObject s = readJson(dir.filePath("demo/summary.json"));
+  ASSERT_FALSE(s.isEmpty());
+  EXPECT_TRUE(s["pass"].toBool());
+  const QJsonObject e = s["errors_vs_truth"].toObject();
+  EXPECT_LT(e["attitude_rms_deg"].toDouble(), 1.5);
+  EXPECT_LT(e["track_final_error_percent"].toDouble(), 5.0);
+  EXPECT_TRUE(QFile::exists(dir.filePath("demo/calibration.json")));
+  EXPECT_TRUE(QFile::exists(dir.filePath("demo/track.csv")));
+}
+
+}  // namespace
+}  // namespace sins::headless::test

@@ -1,0 +1,118 @@
+// sins-sim --pty + `sins-studio --headless monitor` over the pseudo-terminal for 10 s, recording;
+// then calibrate and fuse on the recordings, with the errors against the simulator's truth.
+// Two links run side by side (a calibration tumble and a chair circle, each 10 s of wall time at
+// several times real time) to keep the test short.
+#include <gtest/gtest.h>
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <cstdio>
+#include <memory>
+
+#include "tests/integration/headless_test_support.hpp"
+
+namespace sins::headless::test {
+namespace {
+
+/// A sins-sim streaming to a pseudo-terminal, and the monitor recording from it.
+struct Link {
+  std::unique_ptr<QProcess> sim = std::make_unique<QProcess>();
+  std::unique_ptr<QProcess> monitor = std::make_unique<QProcess>();
+  QString pty;
+  QString recording;
+  QString truth;
+  QString monitor_out, monitor_err;
+
+  bool startSim(const QStringList& args) {
+    sim->start(QStringLiteral(SINS_SIM_EXE), args);
+    if (!sim->waitForStarted(10000))
+      return false;
+    QElapsedTimer t;
+    t.start();
+    QByteArray out;
+    while (t.elapsed() < 10000) {
+      sim->waitForReadyRead(200);
+      out += sim->readAllStandardOutput();
+      const int at = out.indexOf("PTY ");
+      const int end = out.indexOf('\n', at);
+      if (at >= 0 && end > at) {
+        pty = QString::fromLocal8Bit(out.mid(at + 4, end - at - 4)).trimmed();
+        return true;
+      }
+    }
+    return false;
+  }
+  void startMonitor() {
+    monitor->start(QStringLiteral(SINS_STUDIO_EXE), {"--headless", "monitor", "--port", pty,
+                                                     "--duration", "10", "--record", recording});
+  }
+  int finishMonitor() {
+    monitor->waitForFinished(30000);
+    monitor_out = QString::fromLocal8Bit(monitor->readAllStandardOutput());
+    monitor_err = QString::fromLocal8Bit(monitor->readAllStandardError());
+    sim->waitForFinished(10000);
+    if (sim->state() != QProcess::NotRunning) {
+      sim->terminate();
+      sim->waitForFinished(2000);
+    }
+    return monitor->exitStatus() == QProcess::NormalExit ? monitor->exitCode() : -1;
+  }
+};
+
+TEST(HeadlessMonitor, PtyRecordingThenCalibrateAndFuseWithinBars) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  Link tumble, chair;
+  tumble.recording = dir.filePath("tumble.sinsrec");
+  chair.recording = dir.filePath("chair.sinsrec");
+  chair.truth = dir.filePath("chair_truth.csv");
+  // A long initial rest, so that the AHRS finds its static alignment window although the monitor
+  // connects a moment after the simulator starts streaming.
+  ASSERT_TRUE(tumble.startSim({"--scenario", "calibration-tumble", "--seed", "5", "--duration",
+                               "65", "--param", "initial_rest_s=8", "--pty", "--realtime", "7"}));
+  ASSERT_TRUE(
+      chair.startSim({"--scenario", "chair-circle", "--seed", "6", "--duration", "95", "--param",
+                      "initial_rest_s=8", "--pty", "--realtime", "10", "--truth", chair.truth}));
+  tumble.startMonitor();
+  chair.startMonitor();
+  const int tumble_exit = tumble.finishMonitor();
+  const int chair_exit = chair.finishMonitor();
+  std::printf("[headless] monitor (tumble):\n%s", tumble.monitor_out.toStdString().c_str());
+  std::printf("[headless] monitor (chair):\n%s", chair.monitor_out.toStdString().c_str());
+  ASSERT_EQ(tumble_exit, 0) << tumble.monitor_err.toStdString();
+  ASSERT_EQ(chair_exit, 0) << chair.monitor_err.toStdString();
+  // Once per second: about 10 status lines with rates and the attitude.
+  EXPECT_GE(chair.monitor_out.count(QStringLiteral(" imu ")), 8);
+  EXPECT_TRUE(chair.monitor_out.contains(QStringLiteral("roll ")));
+  EXPECT_TRUE(chair.monitor_out.contains(QStringLiteral("crc 0")));
+  ASSERT_TRUE(QFile::exists(tumble.recording));
+  ASSERT_TRUE(QFile::exists(chair.recording));
+
+  const QString cal = dir.filePath("cal.json");
+  const RunResult c = runStudio({"calibrate", "--input", tumble.recording, "--out", cal});
+  std::printf("%s", c.out.toStdString().c_str());
+  ASSERT_EQ(c.exit_code, 0) << c.err.toStdString();
+
+  const QString track = dir.filePath("track.csv");
+  const RunResult f = runStudio({"fuse", "--input", chair.recording, "--calibration", cal, "--out",
+                                 track, "--summary", dir.filePath("summary.json")});
+  std::printf("%s", f.out.toStdString().c_str());
+  ASSERT_EQ(f.exit_code, 0) << f.err.toStdString();
+  const TrackErrors e =
+      compareWithTruth(readCsv(track.toStdString()), readCsv(chair.truth.toStdString()));
+  std::printf(
+      "[headless] fuse on the pty recording: attitude RMS %.3f deg, track final %.3f m "
+      "= %.2f %% of %.2f m (max %.3f m), %zu rows compared\n",
+      e.attitude_rms_deg, e.final_track_m, e.finalPercent(), e.distance_m, e.max_track_m,
+      e.compared);
+  EXPECT_GT(e.compared, 10000u);
+  EXPECT_GT(e.distance_m, 12.0);  // the whole circle was recorded
+  EXPECT_LT(e.attitude_rms_deg, 1.5);
+  EXPECT_LT(e.finalPercent(), 5.0);
+}
+
+}  // namespace
+}  // namespace sins::headless::test
