@@ -70,7 +70,11 @@ FusionSample FusionPipeline::processImu(const ImuSample& imu) {
   ++counters_.imu_samples;
   FusionSample out;
   out.t_s = imu.t_s;
-  out.ahrs = ahrs_.updateImu(imu);
+  ImuSample for_ahrs = imu;
+  if (params_.compensate_acceleration && params_.ahrs.mode == ahrs::AhrsMode::kMekf &&
+      dr_started_ && !last_dr_.zupt && last_dr_.acc_nav_corrected_m_s2.allFinite())
+    for_ahrs.acc_body_m_s2 -= last_C_nav_body_.transpose() * last_dr_.acc_nav_corrected_m_s2;
+  out.ahrs = ahrs_.updateImu(for_ahrs);
   if (!out.ahrs.input_ok) {
     ++counters_.imu_rejected;
     out.dr = last_dr_;
@@ -78,6 +82,7 @@ FusionSample FusionPipeline::processImu(const ImuSample& imu) {
     out.dr_active = dr_started_;
     return out;
   }
+  last_C_nav_body_ = out.ahrs.C_nav_body;
   if (out.ahrs.aligned && !dr_started_)
     startDr(out.ahrs);
   out.dr_active = dr_started_;

@@ -7,7 +7,9 @@
 // |a| measured at rest along the AHRS's "up" (the initial body frame: the mean accelerometer
 // direction; ENU/NED: +z/-z), with the alignment attitude as the bias model's reference. So the
 // DR stays inactive until the AHRS is aligned, then starts at zero position and velocity.
-// The DR gets the gyro rate minus the AHRS bias estimate (its detectors want a bias-free rate).
+// The DR gets the gyro rate minus the AHRS bias estimate (its detectors want a bias-free rate);
+// the AHRS gets the accelerometer minus the DR's kinematic acceleration while moving (see
+// compensate_acceleration).
 //
 // Plain C++ (core), no Qt; no exceptions for bad input: bad samples are counted and skipped.
 #include <cstdint>
@@ -30,6 +32,14 @@ struct PipelineParams {
   /// false (--no-gates): accept every accelerometer and magnetometer sample (overrides
   /// ahrs.gates_enabled).
   bool gates_enabled = true;
+  /// While the dead reckoning says the body moves (no ZUPT), the AHRS gets the accelerometer
+  /// minus the DR's kinematic acceleration of the previous sample (C_b^n^T a_n, corrected), so a
+  /// push does not tilt its gravity reference (the |a| gate cannot see a horizontal 0.8 m/s^2:
+  /// | |a| - g | is only 0.03 m/s^2, yet the direction is off by 4.7 deg). At rest nothing is
+  /// subtracted. false: the AHRS sees the raw accelerometer. mekf only: the seed filter's
+  /// Gauss-Newton observation follows each accelerometer sample almost fully, which makes this
+  /// loop unstable (11.9 deg RMS on the chair circle), so the seed always gets the raw one.
+  bool compensate_acceleration = true;
 };
 
 /// One pipeline step, one per IMU sample (values only, copyable).
@@ -92,6 +102,7 @@ class FusionPipeline {
   Eigen::Vector3d acc_nav0_m_s2_ = Eigen::Vector3d::Zero();  ///< a_n0 given to the DR
   Eigen::Matrix3d C_ref_nav_body_ = Eigen::Matrix3d::Identity();
   dr::DeadReckoningOutput last_dr_;  ///< repeated for IMU samples the AHRS rejects
+  Eigen::Matrix3d last_C_nav_body_ = Eigen::Matrix3d::Identity();  ///< AHRS, previous sample
   PipelineCounters counters_;
 };
 

@@ -23,15 +23,32 @@ sim::DeviceConfig device() {
   return d;
 }
 
+/// A denser tumble than the scenario's default (20 poses leave 35 % of the sphere empty, which
+/// the acceptance rule rejects): 100 poses with short stops cover it evenly.
+sim::ScenarioConfig tumbleScenario() {
+  auto s = sim::scenarioDefaults("calibration-tumble");
+  s.poses = 100;
+  s.tumble_stop_s = 0.1;
+  s.duration_s = 120;
+  return s;
+}
+
 calib::MagCalibration tumbleCalibration() {
-  const auto rec = sim::simulate(sim::scenarioDefaults("calibration-tumble"), device(), kSeed);
+  const auto rec = sim::simulate(tumbleScenario(), device(), kSeed);
   EXPECT_TRUE(rec.ok) << rec.error;
   std::vector<Eigen::Vector3d> points;
   for (const auto& m : rec.mag)
     points.push_back(m.mag_sensor_uT);
   const auto fit = calib::calibrateMagnetometer(points);
   EXPECT_TRUE(fit.ok) << fit.error;
+  for (const auto& why : fit.acceptance.failed_checks)
+    std::printf("[pipeline] tumble calibration check failed: %s\n", why.c_str());
+  std::printf("[pipeline] tumble calibration: %s, hard-iron error %.3f uT, gaps %.0f %%\n",
+              calib::magModelName(fit.calibration.model),
+              (fit.calibration.hard_iron_uT - rec.errors.mag.hard_iron_uT).norm(),
+              fit.metrics.gaps_percent);
   EXPECT_TRUE(fit.acceptance.accepted);
+  EXPECT_LT((fit.calibration.hard_iron_uT - rec.errors.mag.hard_iron_uT).norm(), 1.0);
   return fit.calibration;
 }
 
@@ -144,7 +161,18 @@ TEST_F(PipelineChairCircle, MekfEnuWithinBars) {
   EXPECT_LT(e.t_dr_start_s, 3.0);
   EXPECT_LT(e.attitude_rms_deg, 1.5);
   EXPECT_LT(e.finalPercent(), 5.0);
+  EXPECT_LT(e.max_track_m, 0.05 * e.distance_m);  // a closed circle hides errors at the end
   EXPECT_GT(e.zupt, 0u);
+}
+
+TEST_F(PipelineChairCircle, WithoutAccelerationCompensationPushesTiltTheAhrs) {
+  ASSERT_TRUE(recording_->ok) << recording_->error;
+  auto p = params(ahrs::AhrsMode::kMekf, ahrs::NavFrame::kEnu, *calibration_);
+  const auto with = run(*recording_, p);
+  p.compensate_acceleration = false;
+  const auto without = run(*recording_, p);
+  print("mekf enu, no acceleration compensation", without);
+  EXPECT_GT(without.max_track_m, 3.0 * with.max_track_m);
 }
 
 TEST_F(PipelineChairCircle, MekfInitialBodyFrameWithinBars) {
@@ -154,6 +182,7 @@ TEST_F(PipelineChairCircle, MekfInitialBodyFrameWithinBars) {
   print("mekf initial, tumble calibration", e);
   EXPECT_LT(e.attitude_rms_deg, 1.5);
   EXPECT_LT(e.finalPercent(), 5.0);
+  EXPECT_LT(e.max_track_m, 0.05 * e.distance_m);
 }
 
 TEST_F(PipelineChairCircle, MekfNedWithinBars) {

@@ -72,6 +72,9 @@ TEST(PipelineControl, PushMovesAlongEastAndResetTrackZeroesIt) {
   auto params = enuParams();
   params.dr.zupt_mode = dr::ZuptMode::kOff;
   params.dr.baseline_cancellation = false;
+  // The push (|a| - g = 0.013 m/s^2) is gated out, so the attitude stays level and the whole
+  // push shows in a_n.
+  params.ahrs.acc_norm_tolerance_m_s2 = 0.005;
   FusionPipeline p(params);
   runStill(p, 0.0, 3.0);
   FusionSample s;
