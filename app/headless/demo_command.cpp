@@ -157,8 +157,13 @@ int runDemo(const QStringList& args) {
 
   // 1. Calibration tumble -> magnetometer calibration.
   sim::DeviceConfig device;  // every ADIS16470 / RM3100 error, hard and soft iron
-  const sim::Recording tumble =
-      sim::simulate(sim::scenarioDefaults("calibration-tumble"), device, sim_seed);
+  // 100 poses with short stops: the scenario's default 20 poses leave a third of the sphere
+  // empty, which the acceptance rule (rightly) rejects.
+  sim::ScenarioConfig tumble_scenario = sim::scenarioDefaults("calibration-tumble");
+  tumble_scenario.poses = 100;
+  tumble_scenario.tumble_stop_s = 0.1;
+  tumble_scenario.duration_s = 120.0;
+  const sim::Recording tumble = sim::simulate(tumble_scenario, device, sim_seed);
   if (!tumble.ok)
     return fail(kCommand, "simulator: " + tumble.error);
   std::vector<Eigen::Vector3d> points;

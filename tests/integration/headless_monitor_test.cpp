@@ -71,8 +71,10 @@ TEST(HeadlessMonitor, PtyRecordingThenCalibrateAndFuseWithinBars) {
   chair.truth = dir.filePath("chair_truth.csv");
   // A long initial rest, so that the AHRS finds its static alignment window although the monitor
   // connects a moment after the simulator starts streaming.
+  // A dense tumble (100 poses, short stops) so that the calibration is accepted.
   ASSERT_TRUE(tumble.startSim({"--scenario", "calibration-tumble", "--seed", "5", "--duration",
-                               "65", "--param", "initial_rest_s=8", "--pty", "--realtime", "7"}));
+                               "125", "--param", "initial_rest_s=8", "--param", "poses=100",
+                               "--param", "tumble_stop_s=0.1", "--pty", "--realtime", "14"}));
   ASSERT_TRUE(
       chair.startSim({"--scenario", "chair-circle", "--seed", "6", "--duration", "95", "--param",
                       "initial_rest_s=8", "--pty", "--realtime", "10", "--truth", chair.truth}));
