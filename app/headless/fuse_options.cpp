@@ -2,6 +2,9 @@
 
 #include <QFileInfo>
 
+#include <algorithm>
+#include <vector>
+
 #include "io/calib/mag_calibration_file.hpp"
 
 namespace sins::headless {
@@ -57,10 +60,21 @@ bool loadCalibration(const QString& path, calib::MagCalibration* calibration, bo
   }
   const io::MagCalibrationFileResult r = io::readMagCalibrationJsonFile(path);
   if (!r.ok) {
-    std::string text = r.error;
-    for (char& c : text)
-      if (c == '\n')
-        c = ';';
+    // One line: the first few problems (the reader lists every field it rejects).
+    std::vector<std::string> problems;
+    std::size_t start = 0;
+    while (start < r.error.size()) {
+      const std::size_t end = std::min(r.error.find('\n', start), r.error.size());
+      const std::string item = r.error.substr(start, end - start);
+      if (!item.empty() && item.back() != ':')
+        problems.push_back(item);
+      start = end + 1;
+    }
+    std::string text;
+    for (std::size_t i = 0; i < problems.size() && i < 3; ++i)
+      text += (i ? "; " : "") + problems[i];
+    if (problems.size() > 3)
+      text += "; and " + std::to_string(problems.size() - 3) + " more";
     *error = "calibration '" + path.toStdString() + "' is invalid: " + text;
     return false;
   }

@@ -40,9 +40,10 @@ class HeadlessErrors : public ::testing::Test {
     EXPECT_EQ(errorLines(r), 1) << r.err.toStdString();
     EXPECT_TRUE(r.err.startsWith(QStringLiteral("sins-studio ") + args.front() + ": "))
         << r.err.toStdString();
-    if (must_mention)
+    if (must_mention) {
       EXPECT_TRUE(r.err.contains(QLatin1String(must_mention), Qt::CaseInsensitive))
           << r.err.toStdString();
+    }
     for (const QString& o : outputs)
       EXPECT_FALSE(QFile::exists(o)) << o.toStdString() << " left behind";
     // QSaveFile's temporary files must be gone too.

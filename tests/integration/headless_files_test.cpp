@@ -33,7 +33,8 @@ TEST(HeadlessFiles, CalibrateSimulatedTumbleAndFuseChairCircle) {
                 truth = dir.filePath("truth.csv"), cal = dir.filePath("cal.json"),
                 track = dir.filePath("track.csv"), summary = dir.filePath("summary.json");
   ASSERT_EQ(runSim({"--scenario", "calibration-tumble", "--seed", "3", "--duration", "120",
-                   "--param", "poses=100", "--param", "tumble_stop_s=0.1", "--out", tumble}).exit_code,
+                    "--param", "poses=100", "--param", "tumble_stop_s=0.1", "--out", tumble})
+                .exit_code,
             0);
   const RunResult c = runStudio({"calibrate", "--input", tumble, "--out", cal, "--c-header",
                                  dir.filePath("cal.h"), "--ini", dir.filePath("cal.ini")});
