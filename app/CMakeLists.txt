@@ -1,5 +1,5 @@
 # sins_headless: the command-line pipeline. Links only core and io (no widgets).
-file(GLOB SINS_HEADLESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/headless/*.cpp)
+file(GLOB SINS_HEADLESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/headless/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/headless/*.hpp)
 add_library(sins_headless STATIC ${SINS_HEADLESS_SOURCES})
 sins_target_options(sins_headless)
 target_include_directories(sins_headless PUBLIC ${PROJECT_SOURCE_DIR})
