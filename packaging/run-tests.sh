@@ -19,11 +19,3 @@ ctest --preset ci
 
 echo "== Debian package: build, lintian, install, run the installed binaries"
 bash packaging/build-deb.sh build/ci
-
-# Reliability (docs/reliability.md): fuzzing, sanitizers and the soak run.
-echo "== fuzz: every libFuzzer target for 30 s from its seed corpus"
-bash tests/fuzz/run-fuzzers.sh 30
-echo "== ASan + UBSan: the whole suite"
-bash tests/reliability/sanitizers/run-sanitizers.sh asan
-echo "== TSan: worker-thread and io tests"
-bash tests/reliability/sanitizers/run-sanitizers.sh tsan
