@@ -206,8 +206,7 @@ void MainWindow::buildMenus() {
   for (QDockWidget* d : docks_)
     view->addAction(d->toggleViewAction());
   view->addSeparator();
-  view->addAction(tr("Reset layout"), this,
-                  [this] { restoreState(default_state_, kLayoutVersion); });
+  view->addAction(tr("Reset layout"), this, &MainWindow::resetLayout);
   QMenu* tools = menuBar()->addMenu(tr("&Tools"));
   tools->addAction(tr("Magnetometer &calibration wizard…"), this,
                    &MainWindow::openCalibrationWizard);
@@ -259,6 +258,10 @@ void MainWindow::openCalibrationWizard() {
   }
   wizard_->show();
   wizard_->raise();
+}
+
+void MainWindow::resetLayout() {
+  restoreState(default_state_, kLayoutVersion);
 }
 
 void MainWindow::showAbout() {

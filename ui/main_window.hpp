@@ -59,6 +59,8 @@ class MainWindow : public QMainWindow {
   /// Opens (or raises) the calibration wizard; the worker connects to calibrationWizard().
   void openCalibrationWizard();
   void showAbout();
+  /// Back to the default dock layout (the View menu's "Reset layout").
+  void resetLayout();
 
  signals:
   void connectRequested(const sins::ui::ConnectionRequest& request);

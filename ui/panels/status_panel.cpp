@@ -50,6 +50,7 @@ void StatusPanel::setLinkStatus(const LinkStatus& s) {
 }
 
 void StatusPanel::setUiRate(double redraws_per_s) {
+  ui_rate_ = redraws_per_s;
   ui_->setText(tr("UI %1 fps").arg(redraws_per_s, 4, 'f', 1));
 }
 

@@ -16,6 +16,7 @@ class StatusPanel : public QWidget {
   /// Plot redraws per second actually achieved by the UI.
   void setUiRate(double redraws_per_s);
   QString text() const;  ///< all fields, for tests and logs
+  double uiRate() const { return ui_rate_; }
 
  private:
   QLabel* field(const QString& tip);
@@ -26,6 +27,7 @@ class StatusPanel : public QWidget {
   QLabel* cpu_ = nullptr;
   QLabel* ui_ = nullptr;
   QLabel* recording_ = nullptr;
+  double ui_rate_ = 0.0;
 };
 
 }  // namespace sins::ui
