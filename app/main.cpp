@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QComboBox>
 #include <QPushButton>
 #include <QTextStream>
 #include <QTimer>

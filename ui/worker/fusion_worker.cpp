@@ -1,6 +1,7 @@
 #include "ui/worker/fusion_worker.hpp"
 
 #include <QDateTime>
+#include <QMetaMethod>
 
 #include <ctime>
 
@@ -200,6 +201,12 @@ void FusionWorker::reinitialise() {
 
 void FusionWorker::resetTrack() {
   pipeline_->resetTrack();
+}
+
+void FusionWorker::applyMagCalibration(const calib::MagCalibration& calibration) {
+  params_.mag_calibration = calibration;
+  pipeline_->setParams(params_);
+  emit settingsApplied(summarise(pipeline_->params(), pipeline_->counters()));
 }
 
 void FusionWorker::onSamples(const io::SampleBatch& batch) {

@@ -47,6 +47,10 @@ class FusionWorker : public QObject {
 
   /// Scenario names of the simulated device (static data; safe from any thread).
   static QStringList scenarioNames();
+  /// Magnetometer calibration for the live fusion (from the calibration wizard), applied from
+  /// the next magnetometer sample. Not a slot (the type's metatype belongs to ui/calib): call it
+  /// only in the worker's thread, from a queued functor with the worker as context.
+  void applyMagCalibration(const sins::calib::MagCalibration& calibration);
 
  public slots:
   void connectSource(const sins::ui::ConnectionRequest& request);

@@ -1,5 +1,7 @@
 #include "ui/worker/worker_thread.hpp"
 
+#include "ui/calib/calibration_session.hpp"
+#include "ui/calib/calibration_wizard.hpp"
 #include "ui/main_window.hpp"
 
 namespace sins::ui {
@@ -13,6 +15,7 @@ void registerWorkerMetaTypes() {
   qRegisterMetaType<ConnectionState>("sins::ui::ConnectionState");
   qRegisterMetaType<AppliedParams>("sins::ui::AppliedParams");
   qRegisterMetaType<pipeline::FusionSample>("sins::pipeline::FusionSample");
+  qRegisterMetaType<calib::MagCalibration>("sins::calib::MagCalibration");
 }
 
 WorkerThread::WorkerThread(WorkerOptions options, QObject* parent) : QObject(parent) {
@@ -46,8 +49,20 @@ void WorkerThread::attach(MainWindow* window) {
   connect(worker_, &FusionWorker::linkStatus, window, &MainWindow::onLinkStatus, kQueued);
   connect(worker_, &FusionWorker::connectionState, window, &MainWindow::onConnectionState,
           kQueued);
-  // Hook for the calibration wizard (branch `wizard`): its controller takes sample batches;
-  // connect FusionWorker::sensorBatch to it when MainWindow::calibrationWizardOpened fires.
+  // The calibration wizard's controller lives on the GUI thread with the wizard; it gets the raw
+  // sample batches and hands a finished calibration back to the live fusion. (Device upload,
+  // CalibrationSession::uploadCalibrationRequested, is not wired to the worker yet.)
+  connect(window, &MainWindow::calibrationWizardOpened, this, [this](CalibrationWizard* wizard) {
+    auto* session = new CalibrationSession(wizard);
+    session->connectToWizard(wizard);
+    connect(worker_, &FusionWorker::sensorBatch, session, &CalibrationSession::onSamples,
+            Qt::QueuedConnection);
+    FusionWorker* worker = worker_;
+    connect(
+        session, &CalibrationSession::applyCalibrationRequested, worker,
+        [worker](const calib::MagCalibration& c) { worker->applyMagCalibration(c); },
+        Qt::QueuedConnection);
+  });
 }
 
 }  // namespace sins::ui
