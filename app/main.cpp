@@ -1,9 +1,9 @@
 // sins-studio entry point. With --headless it runs a command-line pipeline on a QCoreApplication
 // (no display, no widgets platform); otherwise it opens the main window.
 #include <QApplication>
+#include <QComboBox>
 #include <QCommandLineParser>
 #include <QCoreApplication>
-#include <QComboBox>
 #include <QPushButton>
 #include <QTextStream>
 #include <QTimer>
@@ -61,8 +61,8 @@ void describeOptions(QCommandLineParser& parser) {
                     QStringLiteral("Simulated IMU output rate, Hz: 2000/(DEC_RATE+1), "
                                    "e.g. 2000, 1000, 200 (default 200)."),
                     QStringLiteral("hz")});
-  parser.addOption({QStringLiteral("connect"),
-                    QStringLiteral("Connect to the simulated device at start.")});
+  parser.addOption(
+      {QStringLiteral("connect"), QStringLiteral("Connect to the simulated device at start.")});
 }
 
 }  // namespace

@@ -117,6 +117,20 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   if (settings.contains(kStateKey))
     restoreState(settings.value(kStateKey).toByteArray(), kLayoutVersion);
 
+  // One redraw clock for every view: all plots repaint in the same event-loop turn, so the
+  // window (composed through OpenGL, since it holds QOpenGLWidgets) is flushed once per frame.
+  for (LiveView* v : liveViews())
+    v->useExternalClock();
+  frame_timer_.setInterval(33);
+  frame_timer_.setTimerType(Qt::PreciseTimer);
+  connect(&frame_timer_, &QTimer::timeout, this, [this] {
+    if (isMinimized())
+      return;
+    for (LiveView* v : liveViews())
+      v->tick();
+  });
+  frame_timer_.start();
+
   rate_timer_.setInterval(1000);
   connect(&rate_timer_, &QTimer::timeout, this, [this] {
     const int redraws = quaternion_view_->quaternionPlot()->redrawCount();
@@ -244,6 +258,10 @@ void MainWindow::onLinkStatus(const LinkStatus& status) {
 
 void MainWindow::onConnectionState(ConnectionState state, const QString& detail) {
   connection_bar_->setConnectionState(state, detail);
+  statusBar()->showMessage(
+      detail.isEmpty()
+          ? QString::fromUtf8(connectionStateText(state))
+          : QStringLiteral("%1: %2").arg(QString::fromUtf8(connectionStateText(state)), detail));
 }
 
 void MainWindow::setScenarios(const QStringList& names) {

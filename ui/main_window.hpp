@@ -97,6 +97,7 @@ class MainWindow : public QMainWindow {
   QPointer<CalibrationWizard> wizard_;
   QByteArray default_state_;
   QTimer rate_timer_;
+  QTimer frame_timer_;  ///< the one redraw clock of every view (~30 Hz)
   int last_redraws_ = 0;
   double last_t_s_ = 0.0;
   long long frames_received_ = 0;

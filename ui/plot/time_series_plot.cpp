@@ -190,6 +190,13 @@ void TimeSeriesPlot::setCompact(bool compact) {
   setMinimumSize(compact ? 120 : 220, compact ? 90 : 140);
 }
 
+void TimeSeriesPlot::setExternalClock(bool external) {
+  if (external)
+    timer_.stop();
+  else
+    timer_.start();
+}
+
 void TimeSeriesPlot::onTimer() {
   if (dirty_ && !paused_ && isVisible())
     redrawNow();

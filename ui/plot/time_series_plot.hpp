@@ -68,6 +68,12 @@ class TimeSeriesPlot : public QWidget, public ExportTarget {
 
   /// Draws now (the timer calls this when data changed).
   void redrawNow();
+  /// One frame of the redraw clock: draws if something changed, the plot is visible and not
+  /// paused. The plot's own 30 Hz timer calls it, unless setExternalClock(true): then the owner
+  /// (the main window) ticks every plot from one timer, so that all of them repaint in the same
+  /// event-loop turn and the window is composed once per frame, not once per plot.
+  void tick() { onTimer(); }
+  void setExternalClock(bool external);
 
   // Inspection, for tests and the status line.
   int traceCount() const { return static_cast<int>(traces_.size()); }

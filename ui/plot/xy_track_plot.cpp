@@ -104,6 +104,13 @@ void XYTrackPlot::clear() {
   redrawNow();
 }
 
+void XYTrackPlot::setExternalClock(bool external) {
+  if (external)
+    timer_.stop();
+  else
+    timer_.start();
+}
+
 void XYTrackPlot::onTimer() {
   if (dirty_ && !paused_ && isVisible())
     redrawNow();

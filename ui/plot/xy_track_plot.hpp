@@ -38,6 +38,9 @@ class XYTrackPlot : public QWidget, public ExportTarget {
   void clear();
   void setPaused(bool paused) { paused_ = paused; }
   void redrawNow();
+  /// As TimeSeriesPlot::tick / setExternalClock: one frame of the owner's redraw clock.
+  void tick() { onTimer(); }
+  void setExternalClock(bool external);
 
   int redrawCount() const { return redraw_count_; }
   std::size_t storedPointCount() const { return points_.size(); }

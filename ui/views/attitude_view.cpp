@@ -31,8 +31,27 @@ void AttitudeView::appendBatch(const FusionBatch& batch) {
   for (const FusionFrame& f : batch)
     angles_->appendRow(f.t_s, {float(f.roll_rad * kRadToDeg), float(f.pitch_rad * kRadToDeg),
                                float(f.yaw_rad * kRadToDeg)});
-  if (!batch.empty())
+  if (batch.empty())
+    return;
+  if (external_clock_) {
+    pending_ = batch.back();
+    has_pending_ = true;
+  } else {
     gl_->setAttitude(batch.back());
+  }
+}
+
+void AttitudeView::useExternalClock() {
+  LiveView::useExternalClock();
+  external_clock_ = true;
+}
+
+void AttitudeView::tick() {
+  LiveView::tick();
+  if (has_pending_ && gl_->isVisible()) {
+    gl_->setAttitude(pending_);
+    has_pending_ = false;
+  }
 }
 
 }  // namespace sins::ui

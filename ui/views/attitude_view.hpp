@@ -15,10 +15,17 @@ class AttitudeView : public LiveView {
 
   plot::TimeSeriesPlot* anglesPlot() const { return angles_; }
   AttitudeGlView* glView() const { return gl_; }
+  /// With the external clock the 3-D view also repaints on tick() (newest frame only, and only
+  /// while visible), not on every batch.
+  void useExternalClock() override;
+  void tick() override;
 
  private:
   plot::TimeSeriesPlot* angles_ = nullptr;
   AttitudeGlView* gl_ = nullptr;
+  bool external_clock_ = false;
+  bool has_pending_ = false;
+  FusionFrame pending_;
 };
 
 }  // namespace sins::ui

@@ -19,4 +19,14 @@ void LiveView::clear() {
     p->clear();
 }
 
+void LiveView::useExternalClock() {
+  for (auto* p : timePlots())
+    p->setExternalClock(true);
+}
+
+void LiveView::tick() {
+  for (auto* p : timePlots())
+    p->tick();
+}
+
 }  // namespace sins::ui

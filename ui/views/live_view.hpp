@@ -22,6 +22,11 @@ class LiveView : public QWidget {
   virtual void setTimeWindow(double seconds);
   virtual void setPaused(bool paused);
   virtual void clear();
+  /// The plots stop their own timers; the owner calls tick() about 30 times a second instead,
+  /// so every plot of the window repaints in the same event-loop turn.
+  virtual void useExternalClock();
+  /// One frame: redraws what changed and is visible.
+  virtual void tick();
 };
 
 }  // namespace sins::ui

@@ -30,6 +30,16 @@ void TrackView::appendBatch(const FusionBatch& batch) {
   }
 }
 
+void TrackView::useExternalClock() {
+  LiveView::useExternalClock();
+  top_->setExternalClock(true);
+}
+
+void TrackView::tick() {
+  LiveView::tick();
+  top_->tick();
+}
+
 void TrackView::setPaused(bool paused) {
   LiveView::setPaused(paused);
   top_->setPaused(paused);

@@ -16,6 +16,8 @@ class TrackView : public LiveView {
   std::vector<plot::TimeSeriesPlot*> timePlots() const override { return {position_}; }
   void setPaused(bool paused) override;
   void clear() override;
+  void useExternalClock() override;
+  void tick() override;
 
   plot::XYTrackPlot* topView() const { return top_; }
   plot::TimeSeriesPlot* positionPlot() const { return position_; }

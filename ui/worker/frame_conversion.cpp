@@ -40,8 +40,7 @@ pipeline::PipelineParams toPipelineParams(const FusionSettings& s,
         p.dr.detector.type = dr::DetectorType::kAccMovingVariance;
         break;
       case ZuptDetector::kCombined:
-        p.dr.zupt_mode = dr::ZuptMode::kRulesOrDetector;
-        p.dr.detector.type = dr::DetectorType::kGlrtShoe;
+        p.dr.zupt_mode = dr::ZuptMode::kKinematicRules;  // the article's two rules together
         break;
     }
   }
@@ -51,8 +50,8 @@ pipeline::PipelineParams toPipelineParams(const FusionSettings& s,
 
 AppliedParams summarise(const pipeline::PipelineParams& p, const pipeline::PipelineCounters& c) {
   AppliedParams a;
-  a.ahrs_mode = p.ahrs.mode == ahrs::AhrsMode::kSeed ? QStringLiteral("seed")
-                                                      : QStringLiteral("mekf");
+  a.ahrs_mode =
+      p.ahrs.mode == ahrs::AhrsMode::kSeed ? QStringLiteral("seed") : QStringLiteral("mekf");
   switch (p.ahrs.frame) {
     case ahrs::NavFrame::kInitialBody:
       a.nav_frame = QStringLiteral("initial");

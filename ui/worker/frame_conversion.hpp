@@ -14,9 +14,9 @@ namespace sins::ui {
 /// The panel's settings laid over `base` (fields the panel does not show keep base's values).
 /// Mapping: gate tolerances -> AhrsParams norm/dip tolerances; ZUPT off -> ZuptMode::kOff;
 /// detector |a| / |omega| / variance -> the Skog MAG / ARE / MV detector alone; "combined" -> the
-/// article's kinematic rules or the GLRT (SHOE) detector. The panel's ZUPT thresholds have no
-/// one-to-one counterpart in DeadReckoningParams (the detectors use a dimensionless gamma) and
-/// are kept at the pipeline's defaults.
+/// article's kinematic rules (acceleration unchanged, velocity unchanged; the pipeline default).
+/// The panel's ZUPT thresholds have no one-to-one counterpart in DeadReckoningParams (the detectors
+/// use a dimensionless gamma) and are kept at the pipeline's defaults.
 pipeline::PipelineParams toPipelineParams(const FusionSettings& settings,
                                           const pipeline::PipelineParams& base = {});
 

@@ -47,8 +47,7 @@ void WorkerThread::attach(MainWindow* window) {
   connect(window, &MainWindow::resetTrackRequested, worker_, &FusionWorker::resetTrack, kQueued);
   connect(worker_, &FusionWorker::fusionBatch, window, &MainWindow::onFusionBatch, kQueued);
   connect(worker_, &FusionWorker::linkStatus, window, &MainWindow::onLinkStatus, kQueued);
-  connect(worker_, &FusionWorker::connectionState, window, &MainWindow::onConnectionState,
-          kQueued);
+  connect(worker_, &FusionWorker::connectionState, window, &MainWindow::onConnectionState, kQueued);
   // The calibration wizard's controller lives on the GUI thread with the wizard; it gets the raw
   // sample batches and hands a finished calibration back to the live fusion. (Device upload,
   // CalibrationSession::uploadCalibrationRequested, is not wired to the worker yet.)
