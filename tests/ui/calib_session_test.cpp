@@ -148,10 +148,11 @@ class CalibSessionTest : public QObject {
     QVERIFY(wizard.capturePage()->coveragePercent() >= 85);
     QCOMPARE(wizard.capturePage()->cloud()->pointCount(),
              int(session.keptPoints().size() + session.excludedCount()));
-    std::printf("[ wizard ] capture stopped by itself after %.0f s of samples: %zu points, "
-                "%zu excluded, %d live fits, coverage %d %%\n",
-                capture_s, session.keptPoints().size(), session.excludedCount(),
-                int(fit_spy.count()), wizard.capturePage()->coveragePercent());
+    std::printf(
+        "[ wizard ] capture stopped by itself after %.0f s of samples: %zu points, "
+        "%zu excluded, %d live fits, coverage %d %%\n",
+        capture_s, session.keptPoints().size(), session.excludedCount(), int(fit_spy.count()),
+        wizard.capturePage()->coveragePercent());
     QTest::qWait(300);
     test::screenshot(&wizard, QStringLiteral("wizard_capture"));
     wizard.next();
@@ -200,8 +201,7 @@ class CalibSessionTest : public QObject {
     emit wizard.uploadRequested();
     QCOMPARE(apply_spy.count(), 1);
     QCOMPARE(upload_spy.count(), 1);
-    QCOMPARE(upload_spy.at(0).at(0).value<calib::MagCalibration>().hard_iron_uT,
-             cal.hard_iron_uT);
+    QCOMPARE(upload_spy.at(0).at(0).value<calib::MagCalibration>().hard_iron_uT, cal.hard_iron_uT);
     io::CalibrationUploadResult uploaded;
     uploaded.ok = true;
     uploaded.upload_attempts = 1;

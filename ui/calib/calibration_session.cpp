@@ -45,8 +45,7 @@ EllipsoidFit ellipsoidOf(const calib::MagCalibration& c) {
   EllipsoidFit fit;
   fit.valid = true;
   fit.centre_uT = toFloat3(c.hard_iron_uT);
-  const Eigen::Matrix3d m =
-      c.soft_iron_W.ldlt().solve(Eigen::Matrix3d::Identity()) * c.field_uT;
+  const Eigen::Matrix3d m = c.soft_iron_W.ldlt().solve(Eigen::Matrix3d::Identity()) * c.field_uT;
   for (int r = 0; r < 3; ++r)
     for (int k = 0; k < 3; ++k)
       fit.shape[std::size_t(3 * r + k)] = float(m(r, k));
@@ -86,10 +85,8 @@ void CalibrationSession::connectToWizard(CalibrationWizard* wizard) {
           &CalibrationSession::startHoldStill);
   connect(wizard, &CalibrationWizard::captureStartRequested, this,
           &CalibrationSession::startCapture);
-  connect(wizard, &CalibrationWizard::captureStopRequested, this,
-          &CalibrationSession::stopCapture);
-  connect(wizard, &CalibrationWizard::verifyStartRequested, this,
-          &CalibrationSession::startVerify);
+  connect(wizard, &CalibrationWizard::captureStopRequested, this, &CalibrationSession::stopCapture);
+  connect(wizard, &CalibrationWizard::verifyStartRequested, this, &CalibrationSession::startVerify);
   connect(wizard, &CalibrationWizard::verifyStopRequested, this, &CalibrationSession::stopVerify);
   connect(wizard, &CalibrationWizard::exportRequested, this,
           &CalibrationSession::exportCalibration);
@@ -176,8 +173,9 @@ void CalibrationSession::finishHoldStill() {
         "m/s^2); lay it flat, do not touch it and retry.",
         r.gyro_noise_rad_s / kDegToRad, r.acc_noise_m_s2);
   } else if (gyro_mean.norm() > params_.max_still_gyro_rate_rad_s) {
-    r.message = format("The board was turning at %.2f deg/s during the hold; let it rest and retry.",
-                       gyro_mean.norm() / kDegToRad);
+    r.message =
+        format("The board was turning at %.2f deg/s during the hold; let it rest and retry.",
+               gyro_mean.norm() / kDegToRad);
   } else if (gravity_error > params_.max_gravity_error_m_s2) {
     r.message = format(
         "|a| = %.2f m/s^2 is not 1 g (%.2f m/s^2): the board is being accelerated or the "
@@ -185,9 +183,10 @@ void CalibrationSession::finishHoldStill() {
         r.acc_norm_m_s2, kStandardGravity_m_s2);
   } else {
     r.still = true;
-    r.message = format("The board was still: |a| = %.3f m/s^2 (1 g within %.3f m/s^2), gyro "
-                       "bias %.3f deg/s.",
-                       r.acc_norm_m_s2, gravity_error, gyro_mean.norm() / kDegToRad);
+    r.message = format(
+        "The board was still: |a| = %.3f m/s^2 (1 g within %.3f m/s^2), gyro "
+        "bias %.3f deg/s.",
+        r.acc_norm_m_s2, gravity_error, gyro_mean.norm() / kDegToRad);
   }
   step_ = Step::kIdle;
   emit stillnessResult(r);
@@ -375,11 +374,10 @@ CalibrationResultCard CalibrationSession::resultCard() const {
   if (!result_ || !result_->ok) {
     card.accepted = false;
     const bool coverage_low = gaps_live > engine_.max_gaps_percent;
-    card.summary = coverage_low ? "Not enough coverage: the directions around " +
-                                      joinAnd(missing) +
-                                      " were never visited; nothing can be exported."
-                                : "The fit failed: " + (result_ ? result_->error
-                                                                : std::string("no points"));
+    card.summary = coverage_low
+                       ? "Not enough coverage: the directions around " + joinAnd(missing) +
+                             " were never visited; nothing can be exported."
+                       : "The fit failed: " + (result_ ? result_->error : std::string("no points"));
     card.checks.push_back({"Coverage (gaps)", format("%.0f %% empty", gaps_live),
                            format("< %.0f %%", engine_.max_gaps_percent), !coverage_low,
                            missing_text});
@@ -397,15 +395,14 @@ CalibrationResultCard CalibrationSession::resultCard() const {
                          format("< %.0f %%", p.max_gaps_percent), gaps_ok, gaps_reason});
   card.checks.push_back({"Variance of |m|", format("%.2f %%", m.variance_percent),
                          format("< %.1f %%", p.max_variance_percent),
-                         m.variance_percent < p.max_variance_percent,
-                         engineReason(a, "variance")});
+                         m.variance_percent < p.max_variance_percent, engineReason(a, "variance")});
   card.checks.push_back({"Wobble", format("%.2f %%", m.wobble_percent),
                          format("< %.1f %%", p.max_wobble_percent),
                          m.wobble_percent < p.max_wobble_percent, engineReason(a, "wobble")});
-  card.checks.push_back({"Fit error", format("%.3f µT (%.2f %%)", m.fit_error_uT, m.fit_error_percent),
-                         format("< %.1f %%", p.max_fit_error_percent),
-                         m.fit_error_percent < p.max_fit_error_percent,
-                         engineReason(a, "fit error")});
+  card.checks.push_back(
+      {"Fit error", format("%.3f µT (%.2f %%)", m.fit_error_uT, m.fit_error_percent),
+       format("< %.1f %%", p.max_fit_error_percent), m.fit_error_percent < p.max_fit_error_percent,
+       engineReason(a, "fit error")});
   card.checks.push_back({"Field strength", format("%.1f µT", m.field_uT),
                          format("%.0f .. %.0f µT", p.min_field_uT, p.max_field_uT),
                          m.field_uT >= p.min_field_uT && m.field_uT <= p.max_field_uT,
@@ -413,9 +410,10 @@ CalibrationResultCard CalibrationSession::resultCard() const {
   card.accepted = a.accepted;
   const std::string model = std::string(calib::magModelName(r.calibration.model));
   if (a.accepted) {
-    card.summary = format("Calibration accepted: all checks passed (%.0f points, %.0f rejected as "
-                          "disturbances).",
-                          double(m.inlier_count), double(m.outlier_count + excluded_count_)) +
+    card.summary = format(
+                       "Calibration accepted: all checks passed (%.0f points, %.0f rejected as "
+                       "disturbances).",
+                       double(m.inlier_count), double(m.outlier_count + excluded_count_)) +
                    " Model: " + model + ".";
   } else if (!gaps_ok) {
     card.summary = "Not enough coverage: the directions around " + joinAnd(missing) +
@@ -518,9 +516,9 @@ void CalibrationSession::onUploadResult(const io::CalibrationUploadResult& resul
     emit exportResult(false, tr("Upload failed: %1").arg(result.error));
     return;
   }
-  const QString diff = result_ ? io::compareCalibrations(toWireCalibration(result_->calibration),
-                                                         result.read_back)
-                               : QString();
+  const QString diff =
+      result_ ? io::compareCalibrations(toWireCalibration(result_->calibration), result.read_back)
+              : QString();
   if (!diff.isEmpty()) {
     emit exportResult(false, tr("Upload read-back differs: %1").arg(diff));
     return;

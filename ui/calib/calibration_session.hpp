@@ -35,11 +35,11 @@ struct CalibrationSessionParams {
   double max_still_acc_std_m_s2 = 0.15;     ///< accelerometer noise above this: it moved
   double max_gravity_error_m_s2 = 0.5;      ///< | |a| - 1 g | above this: not resting
   // Capture.
-  double refit_interval_s = 0.5;         ///< live refit at most every this much sample time
-  std::size_t min_points_live_fit = 100;  ///< points before the first live fit
-  double acc_pairing_window_s = 0.05;    ///< as the headless calibrate: IMU sample this close
-  double jump_uT = 5.0;                  ///< |m| step between samples that marks a disturbance
-  double max_field_deviation_percent = 8.0;  ///< once fitted: | |m_cal| - field | beyond this
+  double refit_interval_s = 0.5;              ///< live refit at most every this much sample time
+  std::size_t min_points_live_fit = 100;      ///< points before the first live fit
+  double acc_pairing_window_s = 0.05;         ///< as the headless calibrate: IMU sample this close
+  double jump_uT = 5.0;                       ///< |m| step between samples that marks a disturbance
+  double max_field_deviation_percent = 8.0;   ///< once fitted: | |m_cal| - field | beyond this
   double trusted_fit_variance_percent = 2.0;  ///< live fit good enough to gate on |m_cal|
   std::size_t max_points = 200000;            ///< capture stops (on request semantics) here
 };
