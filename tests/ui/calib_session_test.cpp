@@ -121,7 +121,9 @@ class CalibSessionTest : public QObject {
     QCOMPARE(still_spy.count(), 1);
     const auto still = still_spy.at(0).at(0).value<StillnessResult>();
     QVERIFY2(still.still, still.message.c_str());
-    QVERIFY(std::abs(still.acc_norm_m_s2 - kStandardGravity_m_s2) < 0.05);
+    // 1 g within the accelerometer's turn-on bias and scale errors the simulator drew.
+    QVERIFY2(std::abs(still.acc_norm_m_s2 - kStandardGravity_m_s2) < 0.2,
+             qPrintable(QString::number(still.acc_norm_m_s2)));
     for (int k = 0; k < 3; ++k)  // the bias the simulator drew, within the noise of 3 s
       QVERIFY(std::abs(still.gyro_bias_body_rad_s[std::size_t(k)] -
                        rec.errors.gyro.turn_on_bias[k]) < 2e-3);

@@ -218,7 +218,10 @@ bool CalibrationSession::isDisturbed(const Eigen::Vector3d& m_uT) const {
   const double norm = m_uT.norm();
   if (last_norm_uT_ >= 0.0 && std::abs(norm - last_norm_uT_) > params_.jump_uT)
     return true;
-  if (result_ && result_->ok &&
+  // Only a fit that already spans the sphere may judge new points: a young fit would call the
+  // first points of an unvisited direction a disturbance and keep the sphere from filling.
+  if (result_ && result_->ok && result_->calibration.model == calib::MagModel::kFull &&
+      result_->metrics.gaps_percent < params_.trusted_fit_max_gaps_percent &&
       result_->metrics.variance_percent < params_.trusted_fit_variance_percent) {
     const calib::MagCalibration& c = result_->calibration;
     const double deviation = std::abs(c.apply(m_uT).norm() - c.field_uT) / c.field_uT;
@@ -321,6 +324,12 @@ void CalibrationSession::finishCapture(const QString& why) {
   if (!mag_uT_.empty())
     refit();  // on every kept point (the last live fit may be older)
   final_ = true;
+  CoverageState last = coverageState();
+  if (result_ && result_->ok && result_->acceptance.accepted) {
+    last.has_next_direction = false;
+    last.next_sentence = "The sphere is covered well enough: go on to the results.";
+  }
+  emit coverage(last);
   emit captureFinished(why);
   emit resultReady(resultCard());
 }
@@ -557,13 +566,15 @@ int feedSamples(CalibrationSession& session, const std::vector<ImuSample>& imu,
   };
   std::size_t i = first(imu), j = first(mag);
   int batches = 0;
-  for (double t0 = t_begin_s; t0 < t_end_s; t0 += batch_s) {
+  double t0 = t_begin_s;
+  while ((i < imu.size() && imu[i].t_s < t_end_s) || (j < mag.size() && mag[j].t_s < t_end_s)) {
     const double t1 = std::min(t0 + batch_s, t_end_s);
     io::SampleBatch batch;
     for (; i < imu.size() && imu[i].t_s < t1; ++i)
       batch.imu.push_back(imu[i]);
     for (; j < mag.size() && mag[j].t_s < t1; ++j)
       batch.mag.push_back(mag[j]);
+    t0 = t1;
     if (batch.imu.empty() && batch.mag.empty())
       continue;
     session.onSamples(batch);

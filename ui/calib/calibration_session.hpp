@@ -40,8 +40,9 @@ struct CalibrationSessionParams {
   double acc_pairing_window_s = 0.05;         ///< as the headless calibrate: IMU sample this close
   double jump_uT = 5.0;                       ///< |m| step between samples that marks a disturbance
   double max_field_deviation_percent = 8.0;   ///< once fitted: | |m_cal| - field | beyond this
-  double trusted_fit_variance_percent = 2.0;  ///< live fit good enough to gate on |m_cal|
-  std::size_t max_points = 200000;            ///< capture stops (on request semantics) here
+  double trusted_fit_variance_percent = 2.0;  ///< live fit good enough to gate on |m_cal| ...
+  double trusted_fit_max_gaps_percent = 30.0;  ///< ... and covering this much of the sphere
+  std::size_t max_points = 200000;             ///< capture stops (on request semantics) here
 };
 
 class CalibrationSession : public QObject {

@@ -5,6 +5,7 @@
 #include "ui/calib/results_page.hpp"
 #include "ui/calib/source_page.hpp"
 #include "ui/calib/verify_page.hpp"
+#include "ui/plot/time_series_plot.hpp"
 
 namespace sins::ui {
 
@@ -28,6 +29,12 @@ CalibrationWizard::CalibrationWizard(QWidget* parent) : QWizard(parent) {
   setPage(kExportPage, export_);
   resize(1200, 860);
 
+  // The result usually arrives while its page is hidden; redraw once shown so the plot's
+  // readout is filled in.
+  connect(this, &QWizard::currentIdChanged, this, [this](int id) {
+    if (id == kResultsPage)
+      results_->magnitudePlot()->redrawNow();
+  });
   connect(hold_, &HoldStillPage::startRequested, this,
           [this] { emit holdStillRequested(captureSettings()); });
   connect(capture_, &CapturePage::startRequested, this, [this] {
