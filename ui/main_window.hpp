@@ -59,6 +59,8 @@ class MainWindow : public QMainWindow {
   /// Opens (or raises) the calibration wizard; the worker connects to calibrationWizard().
   void openCalibrationWizard();
   void showAbout();
+  /// Back to the default dock layout (the View menu's "Reset layout").
+  void resetLayout();
 
  signals:
   void connectRequested(const sins::ui::ConnectionRequest& request);
@@ -95,6 +97,7 @@ class MainWindow : public QMainWindow {
   QPointer<CalibrationWizard> wizard_;
   QByteArray default_state_;
   QTimer rate_timer_;
+  QTimer frame_timer_;  ///< the one redraw clock of every view (~30 Hz)
   int last_redraws_ = 0;
   double last_t_s_ = 0.0;
   long long frames_received_ = 0;
