@@ -137,8 +137,16 @@ class CalibSessionTest : public QObject {
     wizard.capturePage()->findChild<QAbstractButton*>(QStringLiteral("startCapture"))->click();
     const double end_s = rec.mag.back().t_s;
     double t = kHoldEnd_s;
-    for (; t < end_s && session.step() == CalibrationSession::Step::kCapture; t += 1.0)
+    bool shot = false;
+    for (; t < end_s && session.step() == CalibrationSession::Step::kCapture; t += 1.0) {
       feedSamples(session, rec.imu, rec.mag, t, t + 1.0);
+      if (!shot && t > kHoldEnd_s + 40.0) {  // mid-capture: the cue arrow and sentence show
+        QVERIFY(wizard.capturePage()->cueText().startsWith(QStringLiteral("Turn the board")));
+        QTest::qWait(300);
+        test::screenshot(&wizard, QStringLiteral("wizard_capture"));
+        shot = true;
+      }
+    }
     QCOMPARE(finished_spy.count(), 1);
     QVERIFY(finished_spy.at(0).at(0).toString().contains(QStringLiteral("by itself")));
     QVERIFY2(t < end_s - 5.0, "the capture should stop before the recording ends");
@@ -155,8 +163,6 @@ class CalibSessionTest : public QObject {
         "%zu excluded, %d live fits, coverage %d %%\n",
         capture_s, session.keptPoints().size(), session.excludedCount(), int(fit_spy.count()),
         wizard.capturePage()->coveragePercent());
-    QTest::qWait(300);
-    test::screenshot(&wizard, QStringLiteral("wizard_capture"));
     wizard.next();
 
     // Step 4: accepted, every check passes.
@@ -255,6 +261,7 @@ class CalibSessionTest : public QObject {
     wizard.next();
     QCOMPARE(wizard.currentId(), int(CalibrationWizard::kResultsPage));
     const QString summary = wizard.resultsPage()->summaryText();
+    qInfo("one-axis spin: %s", qPrintable(summary));
     QVERIFY2(summary.contains(QStringLiteral("Not enough coverage")), qPrintable(summary));
     QVERIFY2(summary.contains(QStringLiteral("+Z")), qPrintable(summary));
     QCOMPARE(wizard.resultsPage()->checksTable()->item(0, 3)->text(), QStringLiteral("FAIL"));

@@ -354,23 +354,25 @@ CoverageState CalibrationSession::coverageState() const {
 }
 
 std::vector<std::string> CalibrationSession::missingDirections() const {
+  // A sensor axis is missing when no covered cell lies within 45 degrees of it; the farthest
+  // from any covered cell comes first.
   static const char* kAxes[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
-  std::array<int, 6> empty{};
-  for (int cell = 0; cell < calib::kSphereCellCount; ++cell) {
-    if (coverage_.cellCounts()[std::size_t(cell)] > 0)
-      continue;
-    const Eigen::Vector3d c = calib::sphereCellCentre(cell);
-    int axis = 0;
-    c.cwiseAbs().maxCoeff(&axis);
-    ++empty[std::size_t(2 * axis + (c[axis] < 0.0 ? 1 : 0))];
+  const double cos_limit = std::cos(45.0 * kDegToRad);
+  std::vector<std::pair<double, int>> missing;  // (cosine to the nearest covered cell, axis)
+  for (int k = 0; k < 6; ++k) {
+    Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+    axis[k / 2] = k % 2 == 0 ? 1.0 : -1.0;
+    double best = -1.0;
+    for (int cell = 0; cell < calib::kSphereCellCount; ++cell)
+      if (coverage_.cellCounts()[std::size_t(cell)] > 0)
+        best = std::max(best, axis.dot(calib::sphereCellCentre(cell)));
+    if (best < cos_limit)
+      missing.emplace_back(best, k);
   }
-  std::vector<int> order{0, 1, 2, 3, 4, 5};
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return empty[std::size_t(a)] > empty[std::size_t(b)]; });
+  std::stable_sort(missing.begin(), missing.end());
   std::vector<std::string> names;
-  for (int k : order)
-    if (empty[std::size_t(k)] >= 3)  // a few cells: more than the seam of a covered sphere
-      names.emplace_back(kAxes[k]);
+  for (const auto& m : missing)
+    names.emplace_back(kAxes[m.second]);
   return names;
 }
 

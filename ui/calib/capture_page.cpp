@@ -113,6 +113,10 @@ void CapturePage::appendPoints(const MagPointBatch& batch) {
 
 void CapturePage::setCoverage(const CoverageState& c) {
   cloud_->setCoverage(c);
+  // Keep the growing cloud framed (it sits around the hard-iron offset, not the origin) until it
+  // has the sphere's size; after that the user's orbit and zoom are left alone.
+  if (c.point_count > 0 && c.point_count < 3000)
+    cloud_->fitView();
   coverage_->setValue(static_cast<int>(std::lround(100.0 * c.coverage_fraction)));
   points_->setText(tr("%1 points accepted, %2 shown").arg(c.point_count).arg(cloud_->pointCount()));
   if (!c.next_sentence.empty())
