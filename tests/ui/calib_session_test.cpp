@@ -38,12 +38,19 @@ constexpr double kHoldEnd_s = 3.5;
 
 /// A tumble with enough poses that the sphere is covered (the default 20 leave ~35 % gaps),
 /// with a strong hard and soft iron.
-sim::Recording tumble() {
+sim::Recording tumble(double magnet_start_s = -1.0) {
   sim::ScenarioConfig scenario = sim::scenarioDefaults("calibration-tumble");
   scenario.poses = 60;
   scenario.duration_s = 150.0;
   scenario.initial_rest_s = kRest_s;
   scenario.tumble_stop_s = 0.3;
+  if (magnet_start_s >= 0.0) {  // a magnet carried along with the board for 4 s
+    sim::DisturbanceEpisode magnet;
+    magnet.start_s = magnet_start_s;
+    magnet.duration_s = 4.0;
+    magnet.field_uT = Eigen::Vector3d(30.0, -20.0, 15.0);
+    scenario.disturbances.push_back(magnet);
+  }
   sim::DeviceConfig device;
   device.mag.hard_iron_uT = Eigen::Vector3d(25.0, -12.0, 40.0);
   device.mag.soft_iron << 1.10, 0.05, -0.02, 0.05, 0.92, 0.03, -0.02, 0.03, 1.04;
@@ -284,6 +291,36 @@ class CalibSessionTest : public QObject {
     QVERIFY(export_spy.at(0).at(1).toString().contains(QStringLiteral("Nothing exported")));
     QCOMPARE(upload_spy.count(), 0);
     QCOMPARE(apply_spy.count(), 0);
+  }
+
+  void magnetDuringCaptureIsExcluded() {
+    const double magnet_s = 75.0;
+    const sim::Recording rec = tumble(magnet_s);
+    QVERIFY2(rec.ok, rec.error.c_str());
+    CalibrationSession session;
+    QSignalSpy coverage_spy(&session, &CalibrationSession::coverage);
+    session.startCapture(CalibrationCaptureSettings{});
+    double t = kHoldEnd_s;
+    for (; t < magnet_s + 4.0 && session.step() == CalibrationSession::Step::kCapture; t += 1.0)
+      feedSamples(session, rec.imu, rec.mag, t, t + 1.0);
+    QCOMPARE(session.step(), CalibrationSession::Step::kCapture);  // not stopped before the magnet
+    int warned = 0;
+    for (const auto& args : coverage_spy)
+      warned += args.at(0).value<CoverageState>().disturbance ? 1 : 0;
+    std::printf(
+        "[ wizard ] magnet for 4 s (400 samples): %zu points excluded, warning in %d of "
+        "%d updates\n",
+        session.excludedCount(), warned, int(coverage_spy.count()));
+    QVERIFY(session.excludedCount() >= 300);
+    QVERIFY(session.excludedCount() <= 420);
+    QVERIFY(warned >= 30);
+    for (; t < rec.mag.back().t_s && session.step() == CalibrationSession::Step::kCapture; t += 1.0)
+      feedSamples(session, rec.imu, rec.mag, t, t + 1.0);
+    QCOMPARE(session.step(), CalibrationSession::Step::kResult);
+    QVERIFY(session.result()->acceptance.accepted);
+    QVERIFY(
+        (session.result()->calibration.hard_iron_uT - Eigen::Vector3d(25.0, -12.0, 40.0)).norm() <
+        0.3);
   }
 
   void movingDuringHoldIsReported() {
