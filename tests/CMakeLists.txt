@@ -73,3 +73,8 @@ if(SINS_BUILD_BENCHMARKS)
     set_tests_properties(bench.smoke PROPERTIES LABELS bench TIMEOUT 600)
   endif()
 endif()
+
+# GUI under load (its own executable linking sins_ui; see tests/bench_gui/CMakeLists.txt).
+if(SINS_BUILD_BENCHMARKS AND SINS_WITH_QT)
+  add_subdirectory(bench_gui)
+endif()
