@@ -3,8 +3,9 @@
 // QThread, for N minutes. Reports:
 //   - UI frame rate: redraws per second of the quaternion plot (the status bar's "UI rate");
 //   - event-loop latency: lateness of a 10 ms precise QTimer probe on the GUI thread, p50/p99/max;
-//   - worker CPU: the worker thread's CPU time / wall time (% of one core), and GUI-thread and
-//     whole-process CPU for context (the process figure includes Mesa's render threads);
+//   - worker CPU: the worker thread's CPU time / wall time (% of one core), and GUI-thread CPU
+//     (split: taking in the batches / the rest) and whole-process CPU for context (the process
+//     figure includes Mesa's render threads);
 //   - resident memory (VmRSS) at the start of streaming, after the first minute, and at the end.
 // Targets: >= 25 fps, p99 <= 50 ms, worker <= 25 % of a core, RSS flat (<= 10 % growth).
 // Prints no verdict and asserts nothing on times: the figures go to docs/performance.md.
@@ -109,8 +110,17 @@ int main(int argc, char** argv) {
   auto* worker = new sins::benchgui::BenchWorker(settings);
   worker->moveToThread(&worker_thread);
   QObject::connect(&worker_thread, &QThread::finished, worker, &QObject::deleteLater);
-  QObject::connect(worker, &sins::benchgui::BenchWorker::fusionBatch, &window,
-                   &sins::ui::MainWindow::onFusionBatch, Qt::QueuedConnection);
+  // Batches reach the window by queued connection, as from the real worker; the GUI-thread CPU
+  // spent taking them in is timed apart from the rest (mostly redraws).
+  double ingest_cpu_s = 0.0;
+  QObject::connect(
+      worker, &sins::benchgui::BenchWorker::fusionBatch, &window,
+      [&](const sins::ui::FusionBatch& batch) {
+        const double c0 = clockS(CLOCK_THREAD_CPUTIME_ID);
+        window.onFusionBatch(batch);
+        ingest_cpu_s += clockS(CLOCK_THREAD_CPUTIME_ID) - c0;
+      },
+      Qt::QueuedConnection);
 
   // Event-loop probe: a 10 ms precise timer; its lateness is how long the GUI thread was busy.
   constexpr int kProbeMs = 10;
@@ -202,6 +212,8 @@ int main(int argc, char** argv) {
               lateness_ms.size());
   std::printf("worker_cpu_percent     %.1f\n", 100.0 * worker_cpu_s / wall_s);
   std::printf("gui_thread_cpu_percent %.1f\n", 100.0 * gui_cpu_s / wall_s);
+  std::printf("gui_ingest_cpu_percent %.1f  (onFusionBatch; the rest is mostly redraws)\n",
+              100.0 * ingest_cpu_s / wall_s);
   std::printf("process_cpu_percent    %.1f\n", 100.0 * proc_cpu_s / wall_s);
   std::printf("rss_start_mb           %.1f\n", rss_start);
   if (rss_1min > 0.0)
