@@ -81,3 +81,8 @@ if(SINS_WITH_QT)
   sins_add_gtest_suite(sins_reliability_tests reliability reliability sins_io)
   sins_add_gtest_suite(sins_soak_tests soak reliability/soak sins_io)
 endif()
+
+# GUI under load (its own executable linking sins_ui; see tests/bench_gui/CMakeLists.txt).
+if(SINS_BUILD_BENCHMARKS AND SINS_WITH_QT)
+  add_subdirectory(bench_gui)
+endif()
