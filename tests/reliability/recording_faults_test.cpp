@@ -81,7 +81,8 @@ TEST(RecordingFaults, FileSizeLimitStopsTheRecordingWithAClearErrorAcquisitionCo
     if (setrlimit(RLIMIT_FSIZE, &limit) != 0)
       return 10;
     coreApp();
-    SimulatedDeviceSource source(device2kHz(0.0));
+    // Paced (8x real time), so the recorder's flush timer runs as it does in the app.
+    SimulatedDeviceSource source(device2kHz(8.0));
     Recorder recorder(nullptr, std::chrono::milliseconds(50));
     if (!recorder.start(path, makeSessionHeader(kStreamFormatSinsWire, source.description())))
       return 11;
