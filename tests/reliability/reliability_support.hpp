@@ -1,6 +1,6 @@
 #pragma once
-// Helpers for the fault-injection tests: a lazily created QCoreApplication, event-loop spins with
-// a deadline, a pseudo-terminal the test drives as the device, and wire frames of known samples.
+// Helpers for the fault-injection tests: the io tests' event-loop helpers, a pseudo-terminal the
+// test drives as the device, and wire frames of known samples.
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QThread>
@@ -15,34 +15,15 @@
 #include <functional>
 #include <vector>
 
+#include "io/io_test_support.hpp"
 #include "io/wire/frame_writer.hpp"
 
 namespace sins::reliability {
 
-inline QCoreApplication* coreApp() {
-  static int argc = 1;
-  static char name[] = "sins_reliability_tests";
-  static char* argv[] = {name, nullptr};
-  static QCoreApplication* app = QCoreApplication::instance() ? QCoreApplication::instance()
-                                                              : new QCoreApplication(argc, argv);
-  return app;
-}
-
-/// Runs the event loop until `done()` or `timeout_ms`; returns done().
-inline bool spinUntil(const std::function<bool()>& done, int timeout_ms) {
-  coreApp();
-  QElapsedTimer t;
-  t.start();
-  while (!done() && t.elapsed() < timeout_ms) {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
-    QThread::usleep(500);
-  }
-  return done();
-}
-
-inline void spinFor(int ms) {
-  spinUntil([] { return false; }, ms);
-}
+// The event-loop helpers are the io tests' own (one QCoreApplication per process either way).
+using io::test::coreApp;
+using io::test::spinFor;
+using io::test::spinUntil;
 
 /// IMU16 frames with consecutive DATA_CNTR values starting at `first` (one every 500 us), and a
 /// MAG frame every fourth sample: what a 2 kHz device sends.
