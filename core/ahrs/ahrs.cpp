@@ -242,8 +242,7 @@ GateDecision Ahrs::accGate(const ImuSample& imu) {
 }
 
 GateDecision Ahrs::magGate(const ImuSample& imu, const Eigen::Vector3d& omega,
-                           const Eigen::Vector3d& up_body, Eigen::Vector3d& mag_body,
-                           double& mag_dt_s) {
+                           const Quat& q_nav_body, Eigen::Vector3d& mag_body, double& mag_dt_s) {
   AhrsState& s = state_;
   if (!s.mag_available)
     return GateDecision::kDisabled;
@@ -265,7 +264,9 @@ GateDecision Ahrs::magGate(const ImuSample& imu, const Eigen::Vector3d& omega,
   if (params_.gates_enabled) {
     const bool norm_ok =
         std::abs(mag_body.norm() - s.mag_ref_norm_uT) <= params_.mag_norm_tolerance_uT;
-    // Dip against the estimated gravity direction: steadier than the raw accelerometer in motion.
+    // Dip against the estimated gravity direction: steadier than the raw accelerometer in motion
+    // (computed here, only in the cycles that have a magnetometer sample to test).
+    const Eigen::Vector3d up_body = q_nav_body.toRotationMatrix().transpose() * s.up_nav;
     const bool dip_ok = std::abs(angleBetweenVectors(up_body, mag_body) - s.dip_ref_rad) <=
                         params_.dip_tolerance_rad;
     const GateDecision reason = !norm_ok ? GateDecision::kRejectedNorm : GateDecision::kRejectedDip;
@@ -357,11 +358,10 @@ void Ahrs::stepSeed(const ImuSample& imu, double dt, AhrsOutput& out) {
     seedPredict(s.seed, dt);
   const Quat q_pred = s.seed.q();
   const Eigen::Vector3d omega = imu.gyro_body_rad_s - s.seed_gyro_bias_rad_s;
-  const Eigen::Vector3d up_body = q_pred.toRotationMatrix().transpose() * s.up_nav;
   Eigen::Vector3d mag_body = Eigen::Vector3d::Zero();
   double mag_dt = 0.0;
   out.acc_gate = accGate(imu);
-  out.mag_gate = magGate(imu, omega, up_body, mag_body, mag_dt);
+  out.mag_gate = magGate(imu, omega, q_pred, mag_body, mag_dt);
   out.acc_used = out.acc_gate == GateDecision::kUsed;
   // Fig. 6: without a valid accelerometer the seed filter propagates the gyro only.
   out.mag_used = out.acc_used && out.mag_gate == GateDecision::kUsed;
@@ -409,11 +409,10 @@ void Ahrs::stepMekf(const ImuSample& imu, double dt, AhrsOutput& out) {
     const double nd = params_.rest_gyro_noise_density_rad_s_rthz;
     mekfUpdateRestBias(s.mekf, imu.gyro_body_rad_s, nd * nd / dt_var);
   }
-  const Eigen::Vector3d up_body = s.mekf.q_nav_body.toRotationMatrix().transpose() * s.up_nav;
   Eigen::Vector3d mag_body = Eigen::Vector3d::Zero();
   double mag_dt = 0.0;
   out.acc_gate = accGate(imu);
-  out.mag_gate = magGate(imu, omega, up_body, mag_body, mag_dt);
+  out.mag_gate = magGate(imu, omega, s.mekf.q_nav_body, mag_body, mag_dt);
   out.acc_used = out.acc_gate == GateDecision::kUsed;
   if (out.acc_used) {
     const double dev = std::abs(imu.acc_body_m_s2.norm() - s.gravity_ref_m_s2);

@@ -86,8 +86,9 @@ class Ahrs {
   void align(bool at_rest);
   GateDecision accGate(const ImuSample& imu);
   /// Takes the queued magnetometer sample if it is due; fills mag_body (rotated to t_imu).
+  /// q_nav_body (the current estimate) gives the up direction for the dip test.
   GateDecision magGate(const ImuSample& imu, const Eigen::Vector3d& omega_rad_s,
-                       const Eigen::Vector3d& up_body, Eigen::Vector3d& mag_body, double& mag_dt_s);
+                       const Quat& q_nav_body, Eigen::Vector3d& mag_body, double& mag_dt_s);
   void stepSeed(const ImuSample& imu, double dt_s, AhrsOutput& out);
   void stepMekf(const ImuSample& imu, double dt_s, AhrsOutput& out);
   void fillAttitude(AhrsOutput& out) const;

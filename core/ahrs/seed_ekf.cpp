@@ -1,6 +1,6 @@
 #include "core/ahrs/seed_ekf.hpp"
 
-#include <Eigen/Cholesky>
+#include <cmath>
 
 namespace sins::ahrs {
 
@@ -22,6 +22,65 @@ void normaliseQuat(Vector7d& x) {
 
 void symmetrise(Matrix7d& P) {
   P = 0.5 * (P + P.transpose()).eval();
+}
+
+/// In-place lower Cholesky factor of the SPD N x N matrix L (S = L L^T, upper part unused);
+/// returns the reciprocal diagonal, or false if S is not positive definite.
+template <int N>
+bool choleskyLower(Eigen::Matrix<double, N, N>& L, Eigen::Matrix<double, N, 1>& inv_diag) {
+  for (int j = 0; j < N; ++j) {
+    double d = L(j, j);
+    for (int k = 0; k < j; ++k)
+      d -= L(j, k) * L(j, k);
+    if (!(d > 0.0))
+      return false;
+    d = std::sqrt(d);
+    L(j, j) = d;
+    inv_diag[j] = 1.0 / d;
+    for (int i = j + 1; i < N; ++i) {
+      double s = L(i, j);
+      for (int k = 0; k < j; ++k)
+        s -= L(i, k) * L(j, k);
+      L(i, j) = s * inv_diag[j];
+    }
+  }
+  return true;
+}
+
+/// Solves L Y = B in place (forward substitution), one row of the right-hand side at a time so
+/// each step is a short vector operation over all its columns.
+template <int N, int Cols>
+void forwardSubstitute(
+    const Eigen::Matrix<double, N, N>& L, const Eigen::Matrix<double, N, 1>& inv_diag,
+    Eigen::Matrix<double, N, Cols, Cols == 1 ? Eigen::ColMajor : Eigen::RowMajor>& b) {
+  for (int i = 0; i < N; ++i) {
+    Eigen::Matrix<double, 1, Cols> row = b.row(i);
+    for (int k = 0; k < i; ++k)
+      row -= L(i, k) * b.row(k);
+    b.row(i) = row * inv_diag[i];
+  }
+}
+
+/// Kalman update observing the first N state components directly (H = [I_N 0]): with
+/// S = H P H^T + R = L L^T (one Cholesky factorisation) and W = L^-1 H P, the gain is
+/// K = P H^T S^-1 = W^T L^-1, so x += W^T (L^-1 innovation) and eq. 4's P - K H P = P - W^T W,
+/// applied as N symmetric rank-one downdates (P stays exactly symmetric). No K, no inverse, no
+/// heap. Returns false (state unchanged) if S is not positive definite.
+template <int N>
+bool directObservationUpdate(SeedEkfState& s, const Eigen::Matrix<double, N, 1>& innovation) {
+  Eigen::Matrix<double, N, N> L = s.P.template topLeftCorner<N, N>();
+  L.diagonal() += s.r_diag.template head<N>();
+  Eigen::Matrix<double, N, 1> inv_diag;
+  if (!choleskyLower<N>(L, inv_diag))
+    return false;
+  Eigen::Matrix<double, N, 7, Eigen::RowMajor> W = s.P.template topRows<N>();
+  forwardSubstitute<N, 7>(L, inv_diag, W);
+  Eigen::Matrix<double, N, 1> v = innovation;
+  forwardSubstitute<N, 1>(L, inv_diag, v);
+  s.x.noalias() += W.transpose() * v;
+  for (int k = 0; k < N; ++k)
+    s.P.noalias() -= W.row(k).transpose() * W.row(k);
+  return true;
 }
 
 }  // namespace
@@ -48,27 +107,16 @@ void seedPredict(SeedEkfState& s, double dt_s) {
 
 void seedUpdate(SeedEkfState& s, const Eigen::Vector3d& omega_meas, const Quat* q_obs) {
   if (q_obs != nullptr) {
-    // H = I7: S = P + R (SPD), K = P S^-1, so K^T = S^-1 P: one Cholesky solve. Eq. 4 as
-    // printed, P = (I - K) P, then symmetrised.
-    Vector7d z;
-    z.head<3>() = omega_meas;
-    z.tail<4>() = quatToWxyz(*q_obs);
-    Matrix7d S = s.P;
-    S.diagonal() += s.r_diag;
-    const Matrix7d K = S.llt().solve(s.P).transpose();
-    s.x += K * (z - s.x);
-    s.P -= K * s.P;
+    // H = I7: z = [omega q].
+    Vector7d innovation;
+    innovation.head<3>() = omega_meas - s.x.head<3>();
+    innovation.tail<4>() = quatToWxyz(*q_obs) - s.x.tail<4>();
+    directObservationUpdate<7>(s, innovation);
   } else {
     // H = [I3 0]: only the rate is observed.
-    Eigen::Matrix3d S = s.P.block<3, 3>(0, 0);
-    S.diagonal() += s.r_diag.head<3>();
-    const Eigen::Matrix<double, 7, 3> K =
-        S.llt().solve(s.P.block<3, 7>(0, 0)).transpose();  // P H^T S^-1
-    s.x += K * (omega_meas - s.x.head<3>());
-    s.P -= K * s.P.topRows<3>();
+    directObservationUpdate<3>(s, Eigen::Vector3d(omega_meas - s.x.head<3>()));
   }
   normaliseQuat(s.x);
-  symmetrise(s.P);
 }
 
 }  // namespace sins::ahrs

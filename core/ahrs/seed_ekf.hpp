@@ -25,8 +25,9 @@ struct SeedEkfState {
 void seedPredict(SeedEkfState& s, double dt_s);
 
 /// Steps 1-3 with z = [omega q] (q_obs non-null, H = I7) or z = omega (H = [I3 0]). The gain is
-/// K = P H^T (H P H^T + R)^-1 computed by a solve; P = (I - K H) P (eq. 4), kept
-/// symmetric; q is normalised.
+/// K = P H^T (H P H^T + R)^-1 through one Cholesky factorisation of S = H P H^T + R (K itself is
+/// never formed); P = (I - K H) P (eq. 4), exactly symmetric; q is normalised. Should S not be
+/// positive definite (a corrupt P), the correction is skipped and only q is normalised.
 void seedUpdate(SeedEkfState& s, const Eigen::Vector3d& omega_meas_rad_s, const Quat* q_obs);
 
 }  // namespace sins::ahrs

@@ -1,7 +1,7 @@
-// AHRS against the simulator's ground truth: static, calibration-tumble, chair-circle and a magnet
-// near the sensor, for both modes. Magnetometer samples are calibrated (no hard/soft iron) but
-// keep the RM3100 noise; the IMU keeps every ADIS16470 error (noise, turn-on and in-run bias,
-// scale and cross-axis errors).
+// AHRS against the simulator's ground truth: static, calibration-tumble, chair-circle, figure-eight
+// and a magnet near the sensor, for both modes. Magnetometer samples are calibrated (no hard/soft
+// iron) but keep the RM3100 noise; the IMU keeps every ADIS16470 error (noise, turn-on and in-run
+// bias, scale and cross-axis errors).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -132,6 +132,32 @@ TEST_P(AhrsSimModes, CalibrationTumble) {
     EXPECT_LT(e.rms_total_deg, 1.5);
   else
     EXPECT_LT(e.rms_total_deg, 5.0);
+}
+
+TEST_P(AhrsSimModes, FigureEight) {
+  // Free 3-D motion: heading along the path, banking and heave, so the accelerometer carries
+  // centripetal and heave accelerations the whole time (a harder case than the chair circle).
+  const auto [mode, frame] = GetParam();
+  const sim::Recording rec = record("figure-eight", 60.0);
+  ASSERT_TRUE(rec.ok) << rec.error;
+  const AhrsParams p = paramsFor(mode, frame);
+  const SimRun run = runOnRecording(rec, p);
+  const AttitudeErrors e = errorsOf(run, p, rec, 2.5);
+  print("figure-eight 60 s", p, e);
+  std::printf("[ahrs]   figure-eight max total %.3f deg\n", e.max_total_deg);
+  ASSERT_GT(e.count, 1000);
+  // Thresholds: the measured errors (simulator seed 2026, both frames) with a 1.5x margin.
+  // mekf measured rms 1.61-1.67 deg, max 2.47-2.72 deg: mostly inclination (1.5 deg rms), the
+  // banking turns' sustained centripetal acceleration that passes the |a| gate and tilts any
+  // accelerometer-referenced AHRS (the pipeline's acceleration compensation is not used here).
+  // seed measured rms 4.10 deg, max 10.0-10.2 deg (heading follows the tilt errors).
+  if (mode == AhrsMode::kMekf) {
+    EXPECT_LT(e.rms_total_deg, 2.5);
+    EXPECT_LT(e.max_total_deg, 4.0);
+  } else {
+    EXPECT_LT(e.rms_total_deg, 6.0);
+    EXPECT_LT(e.max_total_deg, 15.0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, AhrsSimModes,
