@@ -59,20 +59,9 @@ int runCalibrate(const QStringList& args) {
       QStringLiteral("cycle-count"),
       QStringLiteral("RM3100 cycle count the points were taken with (default 200)."),
       QStringLiteral("N"), QStringLiteral("200"));
-  const QCommandLineOption time_unit(QStringLiteral("time-unit"),
-                                     QStringLiteral("CSV time unit: s|ms|us."),
-                                     QStringLiteral("UNIT"));
-  const QCommandLineOption mag_unit(QStringLiteral("mag-unit"),
-                                    QStringLiteral("CSV magnetometer unit: uT|nT|G."),
-                                    QStringLiteral("UNIT"));
-  const QCommandLineOption acc_unit(QStringLiteral("acc-unit"),
-                                    QStringLiteral("CSV accelerometer unit: m/s2|g."),
-                                    QStringLiteral("UNIT"));
-  const QCommandLineOption gyro_unit(QStringLiteral("gyro-unit"),
-                                     QStringLiteral("CSV gyro unit: rad/s|deg/s."),
-                                     QStringLiteral("UNIT"));
-  parser.addOptions({input, format, out, c_header, ini, model, field, cycle_count, time_unit,
-                     mag_unit, acc_unit, gyro_unit});
+  parser.addOptions({input, format, out, c_header, ini, model, field, cycle_count});
+  const CsvUnitOptions unit_options;
+  unit_options.addTo(parser);
   if (const auto code = parseCommandLine(
           parser, args, kCommand,
           QStringLiteral("--input FILE [--format auto|csv|raw|session] --out cal.json "
@@ -85,8 +74,7 @@ int runCalibrate(const QStringList& args) {
   InputOptions in_opt;
   if (!inputFormatFromName(parser.value(format), &in_opt.format))
     return fail(kCommand, QStringLiteral("--format must be auto, csv, raw, binary or session"));
-  if (!parseUnitOverrides(parser.value(time_unit), parser.value(gyro_unit), parser.value(acc_unit),
-                          parser.value(mag_unit), &in_opt.units, &error))
+  if (!unit_options.read(parser, &in_opt.units, &error))
     return fail(kCommand, error);
   calib::MagCalibrationParams params;
   if (!calib::magModelFromName(parser.value(model).toStdString(), &params.model))

@@ -82,26 +82,15 @@ int runFuse(const QStringList& args) {
                                QStringLiteral("track.csv"));
   const QCommandLineOption summary(QStringLiteral("summary"), QStringLiteral("Summary JSON."),
                                    QStringLiteral("summary.json"));
-  const QCommandLineOption time_unit(
-      QStringLiteral("time-unit"), QStringLiteral("CSV time unit if the header has none: s|ms|us."),
-      QStringLiteral("UNIT"));
-  const QCommandLineOption gyro_unit(QStringLiteral("gyro-unit"),
-                                     QStringLiteral("CSV gyro unit: rad/s|deg/s."),
-                                     QStringLiteral("UNIT"));
-  const QCommandLineOption acc_unit(QStringLiteral("acc-unit"),
-                                    QStringLiteral("CSV accelerometer unit: m/s2|g."),
-                                    QStringLiteral("UNIT"));
-  const QCommandLineOption mag_unit(QStringLiteral("mag-unit"),
-                                    QStringLiteral("CSV magnetometer unit: uT|nT|G."),
-                                    QStringLiteral("UNIT"));
   const QCommandLineOption raw_rate(QStringLiteral("raw-rate"),
                                     QStringLiteral("Raw: text sample rate, Hz (default 100)."),
                                     QStringLiteral("HZ"), QStringLiteral("100"));
   const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
                                  QStringLiteral("Print nothing on success."));
   parser.addOptions({input, format, calibration, mode, frame, profile, declination, no_gates,
-                     no_mag, out, summary, time_unit, gyro_unit, acc_unit, mag_unit, raw_rate,
-                     quiet});
+                     no_mag, out, summary, raw_rate, quiet});
+  const CsvUnitOptions unit_options;
+  unit_options.addTo(parser);
   if (const auto code = parseCommandLine(
           parser, args, kCommand,
           QStringLiteral("--input FILE [--calibration cal.json] [--mode seed|mekf] "
@@ -118,8 +107,7 @@ int runFuse(const QStringList& args) {
   InputOptions in_opt;
   if (!inputFormatFromName(parser.value(format), &in_opt.format))
     return fail(kCommand, QStringLiteral("--format must be auto, csv, raw, binary or session"));
-  if (!parseUnitOverrides(parser.value(time_unit), parser.value(gyro_unit), parser.value(acc_unit),
-                          parser.value(mag_unit), &in_opt.units, &error))
+  if (!unit_options.read(parser, &in_opt.units, &error))
     return fail(kCommand, error);
   bool ok_number = false;
   in_opt.raw_sample_rate_hz = parser.value(raw_rate).toDouble(&ok_number);

@@ -390,8 +390,27 @@ InputSummary readSensorInput(const QString& path, const InputOptions& options,
   return s;
 }
 
-bool parseUnitOverrides(const QString& time, const QString& gyro, const QString& acc,
-                        const QString& mag, wire::CsvUnitOverrides* units, std::string* error) {
+CsvUnitOptions::CsvUnitOptions()
+    : time_(QStringLiteral("time-unit"),
+            QStringLiteral("CSV time unit if the header has none: s|ms|us."),
+            QStringLiteral("UNIT")),
+      gyro_(QStringLiteral("gyro-unit"), QStringLiteral("CSV gyro unit: rad/s|deg/s."),
+            QStringLiteral("UNIT")),
+      acc_(QStringLiteral("acc-unit"), QStringLiteral("CSV accelerometer unit: m/s2|g."),
+           QStringLiteral("UNIT")),
+      mag_(QStringLiteral("mag-unit"), QStringLiteral("CSV magnetometer unit: uT|nT|G."),
+           QStringLiteral("UNIT")) {}
+
+void CsvUnitOptions::addTo(QCommandLineParser& parser) const {
+  parser.addOptions({time_, gyro_, acc_, mag_});
+}
+
+bool CsvUnitOptions::read(const QCommandLineParser& parser, wire::CsvUnitOverrides* units,
+                          std::string* error) const {
+  const QString time = parser.value(time_);
+  const QString gyro = parser.value(gyro_);
+  const QString acc = parser.value(acc_);
+  const QString mag = parser.value(mag_);
   if (!time.isEmpty()) {
     if (time == QLatin1String("s"))
       units->time = wire::TimeUnit::Second;

@@ -4,6 +4,8 @@
 // from the header or forced), MotionCal Raw: text, raw binary wire frames, or a session
 // recording (.sinsrec, any stream format inside). Uses io/wire's parsers and decoders, the same
 // ones its whole-file importer uses; bad rows are counted (first few kept with line numbers).
+#include <QCommandLineOption>
+#include <QCommandLineParser>
 #include <QString>
 
 #include <cstdint>
@@ -53,10 +55,19 @@ struct InputSummary {
 InputSummary readSensorInput(const QString& path, const InputOptions& options,
                              const InputSink& sink);
 
-/// Units options shared by the commands that read CSV: "--time-unit s|ms|us",
-/// "--gyro-unit rad/s|deg/s", "--acc-unit m/s2|g", "--mag-unit uT|nT|G". Empty string: not set.
-/// Returns false with *error for an unknown unit.
-bool parseUnitOverrides(const QString& time, const QString& gyro, const QString& acc,
-                        const QString& mag, wire::CsvUnitOverrides* units, std::string* error);
+/// The CSV unit options shared by the commands that read sensor files: "--time-unit s|ms|us",
+/// "--gyro-unit rad/s|deg/s", "--acc-unit m/s2|g", "--mag-unit uT|nT|G". Declared once here so
+/// every command spells, documents and checks them the same way.
+class CsvUnitOptions {
+ public:
+  CsvUnitOptions();
+  void addTo(QCommandLineParser& parser) const;
+  /// Copies the units that were given into *units. False with *error for an unknown unit.
+  bool read(const QCommandLineParser& parser, wire::CsvUnitOverrides* units,
+            std::string* error) const;
+
+ private:
+  QCommandLineOption time_, gyro_, acc_, mag_;
+};
 
 }  // namespace sins::headless
