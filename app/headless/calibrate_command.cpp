@@ -33,12 +33,6 @@ int runCalibrate(const QStringList& args) {
       "recording, print the metrics and the acceptance verdict with its reasons, and write the\n"
       "calibration (JSON; optionally a C header and an INI file).\n"
       "Exit codes: 0 accepted, 2 rejected (files written, marked rejected), 1 error."));
-  const QCommandLineOption input({QStringLiteral("i"), QStringLiteral("input")},
-                                 QStringLiteral("Sensor file or session recording."),
-                                 QStringLiteral("FILE"));
-  const QCommandLineOption format(QStringLiteral("format"),
-                                  QStringLiteral("auto (default), csv, raw, binary or session."),
-                                  QStringLiteral("FMT"), QStringLiteral("auto"));
   const QCommandLineOption out({QStringLiteral("o"), QStringLiteral("out")},
                                QStringLiteral("Calibration JSON (required)."),
                                QStringLiteral("cal.json"));
@@ -59,22 +53,20 @@ int runCalibrate(const QStringList& args) {
       QStringLiteral("cycle-count"),
       QStringLiteral("RM3100 cycle count the points were taken with (default 200)."),
       QStringLiteral("N"), QStringLiteral("200"));
-  parser.addOptions({input, format, out, c_header, ini, model, field, cycle_count});
-  const CsvUnitOptions unit_options;
-  unit_options.addTo(parser);
+  const SensorInputOptions input_options;
+  input_options.addTo(parser);
+  parser.addOptions({out, c_header, ini, model, field, cycle_count});
   if (const auto code = parseCommandLine(
           parser, args, kCommand,
           QStringLiteral("--input FILE [--format auto|csv|raw|session] --out cal.json "
                          "[--c-header cal.h] [--ini cal.ini] [--model auto|offset|diagonal|full]")))
     return *code;
-  if (!parser.isSet(input) || !parser.isSet(out))
+  if (!input_options.hasInput(parser) || !parser.isSet(out))
     return fail(kCommand, QStringLiteral("--input and --out are required (see --help)"));
 
   std::string error;
   InputOptions in_opt;
-  if (!inputFormatFromName(parser.value(format), &in_opt.format))
-    return fail(kCommand, QStringLiteral("--format must be auto, csv, raw, binary or session"));
-  if (!unit_options.read(parser, &in_opt.units, &error))
+  if (!input_options.read(parser, &in_opt, &error))
     return fail(kCommand, error);
   calib::MagCalibrationParams params;
   if (!calib::magModelFromName(parser.value(model).toStdString(), &params.model))
@@ -106,11 +98,11 @@ int runCalibrate(const QStringList& args) {
     else
       points.acc_for_all = false;
   };
-  const InputSummary in = readSensorInput(parser.value(input), in_opt, sink);
+  const InputSummary in = readSensorInput(input_options.inputPath(parser), in_opt, sink);
   if (!in.ok)
     return fail(kCommand, in.error);
   if (points.mag_uT.empty())
-    return fail(kCommand, "'" + parser.value(input).toStdString() +
+    return fail(kCommand, "'" + input_options.inputPath(parser).toStdString() +
                               "' holds no magnetometer samples (" + std::to_string(in.imu_samples) +
                               " IMU samples only)");
   const std::span<const Eigen::Vector3d> acc =
@@ -126,7 +118,7 @@ int runCalibrate(const QStringList& args) {
     return fail(kCommand, error);
 
   QTextStream cout(stdout);
-  cout << "input: " << parser.value(input) << " (" << inputFormatName(in.format) << ", "
+  cout << "input: " << input_options.inputPath(parser) << " (" << inputFormatName(in.format) << ", "
        << in.mag_samples << " magnetometer samples";
   if (in.bad_rows > 0)
     cout << ", " << in.bad_rows << " bad rows skipped";

@@ -47,12 +47,6 @@ int runFuse(const QStringList& args) {
       "one track row per IMU sample (columns in docs/headless.md) and a JSON summary.\n"
       "Input: project CSV, Fusion-style CSV, Raw: text, binary wire stream or a session file.\n"
       "Exit codes: 0 done, 1 error, 2 quality check failed (never aligned, or NaN in the track)."));
-  const QCommandLineOption input({QStringLiteral("i"), QStringLiteral("input")},
-                                 QStringLiteral("Sensor file or session recording."),
-                                 QStringLiteral("FILE"));
-  const QCommandLineOption format(QStringLiteral("format"),
-                                  QStringLiteral("auto (default), csv, raw, binary or session."),
-                                  QStringLiteral("FMT"), QStringLiteral("auto"));
   const QCommandLineOption calibration(
       QStringLiteral("calibration"),
       QStringLiteral("Magnetometer calibration JSON (from calibrate); default: none."),
@@ -82,22 +76,19 @@ int runFuse(const QStringList& args) {
                                QStringLiteral("track.csv"));
   const QCommandLineOption summary(QStringLiteral("summary"), QStringLiteral("Summary JSON."),
                                    QStringLiteral("summary.json"));
-  const QCommandLineOption raw_rate(QStringLiteral("raw-rate"),
-                                    QStringLiteral("Raw: text sample rate, Hz (default 100)."),
-                                    QStringLiteral("HZ"), QStringLiteral("100"));
   const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
                                  QStringLiteral("Print nothing on success."));
-  parser.addOptions({input, format, calibration, mode, frame, profile, declination, no_gates,
-                     no_mag, out, summary, raw_rate, quiet});
-  const CsvUnitOptions unit_options;
-  unit_options.addTo(parser);
+  const SensorInputOptions input_options;
+  input_options.addTo(parser);
+  parser.addOptions(
+      {calibration, mode, frame, profile, declination, no_gates, no_mag, out, summary, quiet});
   if (const auto code = parseCommandLine(
           parser, args, kCommand,
           QStringLiteral("--input FILE [--calibration cal.json] [--mode seed|mekf] "
                          "[--frame initial|enu|ned] [--profile NAME|FILE] [--no-gates] "
                          "[--out track.csv] [--summary summary.json]")))
     return *code;
-  if (!parser.isSet(input))
+  if (!input_options.hasInput(parser))
     return fail(kCommand, QStringLiteral("--input is required (see --help)"));
   if (!parser.isSet(out) && !parser.isSet(summary))
     return fail(kCommand, QStringLiteral("nothing to write: give --out and/or --summary"));
@@ -105,19 +96,14 @@ int runFuse(const QStringList& args) {
   // Everything is checked before any output file is opened.
   std::string error;
   InputOptions in_opt;
-  if (!inputFormatFromName(parser.value(format), &in_opt.format))
-    return fail(kCommand, QStringLiteral("--format must be auto, csv, raw, binary or session"));
-  if (!unit_options.read(parser, &in_opt.units, &error))
+  if (!input_options.read(parser, &in_opt, &error))
     return fail(kCommand, error);
-  bool ok_number = false;
-  in_opt.raw_sample_rate_hz = parser.value(raw_rate).toDouble(&ok_number);
-  if (!ok_number || !(in_opt.raw_sample_rate_hz > 0.0))
-    return fail(kCommand, QStringLiteral("--raw-rate must be a positive number of Hz"));
 
   pipeline::PipelineParams params;
   if (!parseAhrsMode(parser.value(mode), &params.ahrs.mode, &error) ||
       !parseNavFrame(parser.value(frame), &params.ahrs.frame, &error))
     return fail(kCommand, error);
+  bool ok_number = false;
   const double decl_deg = parser.value(declination).toDouble(&ok_number);
   if (!ok_number || !std::isfinite(decl_deg) || std::abs(decl_deg) > 180.0)
     return fail(kCommand, QStringLiteral("--declination must be degrees in [-180, 180]"));
@@ -157,7 +143,7 @@ int runFuse(const QStringList& args) {
     }
   };
   sink.mag = [&](const MagSample& m) { pipeline.processMag(m); };
-  const QString input_path = parser.value(input);
+  const QString input_path = input_options.inputPath(parser);
   const InputSummary in = readSensorInput(input_path, in_opt, sink);
   if (!in.ok)
     return fail(kCommand, in.error);

@@ -390,8 +390,13 @@ InputSummary readSensorInput(const QString& path, const InputOptions& options,
   return s;
 }
 
-CsvUnitOptions::CsvUnitOptions()
-    : time_(QStringLiteral("time-unit"),
+SensorInputOptions::SensorInputOptions()
+    : input_({QStringLiteral("i"), QStringLiteral("input")},
+             QStringLiteral("Sensor file or session recording."), QStringLiteral("FILE")),
+      format_(QStringLiteral("format"),
+              QStringLiteral("auto (default), csv, raw, binary or session."), QStringLiteral("FMT"),
+              QStringLiteral("auto")),
+      time_(QStringLiteral("time-unit"),
             QStringLiteral("CSV time unit if the header has none: s|ms|us."),
             QStringLiteral("UNIT")),
       gyro_(QStringLiteral("gyro-unit"), QStringLiteral("CSV gyro unit: rad/s|deg/s."),
@@ -399,14 +404,28 @@ CsvUnitOptions::CsvUnitOptions()
       acc_(QStringLiteral("acc-unit"), QStringLiteral("CSV accelerometer unit: m/s2|g."),
            QStringLiteral("UNIT")),
       mag_(QStringLiteral("mag-unit"), QStringLiteral("CSV magnetometer unit: uT|nT|G."),
-           QStringLiteral("UNIT")) {}
+           QStringLiteral("UNIT")),
+      raw_rate_(QStringLiteral("raw-rate"),
+                QStringLiteral("Raw: text sample rate, Hz (default 100)."), QStringLiteral("HZ"),
+                QStringLiteral("100")) {}
 
-void CsvUnitOptions::addTo(QCommandLineParser& parser) const {
-  parser.addOptions({time_, gyro_, acc_, mag_});
+void SensorInputOptions::addTo(QCommandLineParser& parser) const {
+  parser.addOptions({input_, format_, time_, gyro_, acc_, mag_, raw_rate_});
 }
 
-bool CsvUnitOptions::read(const QCommandLineParser& parser, wire::CsvUnitOverrides* units,
-                          std::string* error) const {
+bool SensorInputOptions::read(const QCommandLineParser& parser, InputOptions* options,
+                              std::string* error) const {
+  if (!inputFormatFromName(parser.value(format_), &options->format)) {
+    *error = "--format must be auto, csv, raw, binary or session";
+    return false;
+  }
+  bool ok_number = false;
+  options->raw_sample_rate_hz = parser.value(raw_rate_).toDouble(&ok_number);
+  if (!ok_number || !(options->raw_sample_rate_hz > 0.0)) {
+    *error = "--raw-rate must be a positive number of Hz";
+    return false;
+  }
+  wire::CsvUnitOverrides* units = &options->units;
   const QString time = parser.value(time_);
   const QString gyro = parser.value(gyro_);
   const QString acc = parser.value(acc_);

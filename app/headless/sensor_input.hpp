@@ -55,19 +55,22 @@ struct InputSummary {
 InputSummary readSensorInput(const QString& path, const InputOptions& options,
                              const InputSink& sink);
 
-/// The CSV unit options shared by the commands that read sensor files: "--time-unit s|ms|us",
-/// "--gyro-unit rad/s|deg/s", "--acc-unit m/s2|g", "--mag-unit uT|nT|G". Declared once here so
-/// every command spells, documents and checks them the same way.
-class CsvUnitOptions {
+/// The input options shared by the commands that read sensor files: "--input FILE",
+/// "--format auto|csv|raw|binary|session", the CSV units "--time-unit s|ms|us",
+/// "--gyro-unit rad/s|deg/s", "--acc-unit m/s2|g", "--mag-unit uT|nT|G", and "--raw-rate HZ".
+/// Declared once here so every command spells, documents and checks them the same way.
+class SensorInputOptions {
  public:
-  CsvUnitOptions();
+  SensorInputOptions();
   void addTo(QCommandLineParser& parser) const;
-  /// Copies the units that were given into *units. False with *error for an unknown unit.
-  bool read(const QCommandLineParser& parser, wire::CsvUnitOverrides* units,
-            std::string* error) const;
+  bool hasInput(const QCommandLineParser& parser) const { return parser.isSet(input_); }
+  QString inputPath(const QCommandLineParser& parser) const { return parser.value(input_); }
+  /// Fills *options from the parsed options. False with *error for an unknown format or unit, or
+  /// a raw rate that is not a positive number.
+  bool read(const QCommandLineParser& parser, InputOptions* options, std::string* error) const;
 
  private:
-  QCommandLineOption time_, gyro_, acc_, mag_;
+  QCommandLineOption input_, format_, time_, gyro_, acc_, mag_, raw_rate_;
 };
 
 }  // namespace sins::headless
