@@ -11,6 +11,7 @@
 #include <QTimer>
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <variant>
 
@@ -63,14 +64,32 @@ int runMonitor(const QStringList& args) {
   const QCommandLineOption calibration(QStringLiteral("calibration"),
                                        QStringLiteral("Magnetometer calibration JSON."),
                                        QStringLiteral("cal.json"));
-  parser.addOptions({port, baud, duration, record, calibration});
+  const QCommandLineOption protocol(
+      QStringLiteral("protocol"),
+      QStringLiteral("Stream format: auto (default: detected from the data), binary, raw (Raw: "
+                     "text lines) or csv (CSV text with a header line)."),
+      QStringLiteral("FMT"), QStringLiteral("auto"));
+  const QCommandLineOption raw_rate(
+      QStringLiteral("raw-rate"),
+      QStringLiteral("Raw: text has no time stamps: line k gets t = k / HZ (default 100)."),
+      QStringLiteral("HZ"), QStringLiteral("100"));
+  parser.addOptions({port, baud, duration, record, calibration, protocol, raw_rate});
   if (const auto code = parseCommandLine(
           parser, args, kCommand,
-          QStringLiteral("--port DEVICE [--baud N] [--duration S] [--record FILE]")))
+          QStringLiteral("--port DEVICE [--baud N] [--protocol auto|binary|raw|csv] "
+                         "[--raw-rate HZ] [--duration S] [--record FILE]")))
     return *code;
+  wire::StreamDecoderParams decoder_params;
+  if (!wire::streamFormatFromName(parser.value(protocol).toStdString(), &decoder_params.format))
+    return fail(kCommand, QStringLiteral("--protocol must be auto, binary, raw or csv (got '%1')")
+                              .arg(parser.value(protocol)));
+  bool ok_number = false;
+  decoder_params.raw.sample_rate_hz = parser.value(raw_rate).toDouble(&ok_number);
+  if (!ok_number || !(decoder_params.raw.sample_rate_hz > 0.0) ||
+      !std::isfinite(decoder_params.raw.sample_rate_hz))
+    return fail(kCommand, QStringLiteral("--raw-rate must be a positive number of lines/s"));
   if (!parser.isSet(port))
     return fail(kCommand, QStringLiteral("--port is required (see --help)"));
-  bool ok_number = false;
   io::SerialSettings settings;
   settings.port = parser.value(port);
   settings.baud_rate = parser.value(baud).toInt(&ok_number);
@@ -94,7 +113,7 @@ int runMonitor(const QStringList& args) {
 
   io::SerialSource source(settings);
   source.setDecoding(false);  // decoded here, with format detection
-  wire::StreamDecoder decoder;
+  wire::StreamDecoder decoder(decoder_params);
   pipeline::FusionPipeline fusion(params);
   pipeline::FusionSample last;
   bool have_attitude = false;

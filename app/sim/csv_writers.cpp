@@ -1,8 +1,10 @@
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "app/sim/output_writer.hpp"
 #include "app/sim/wire_writer.hpp"
+#include "io/wire/raw_text.hpp"
 
 namespace sins::simapp {
 namespace {
@@ -88,6 +90,38 @@ class TruthCsvWriter final : public BufferedCsvWriter {
   }
 };
 
+// MotionCal / Adafruit calibration-sketch text (--format raw): one
+// "Raw:ax,ay,az,gx,gy,gz,mx,my,mz" line per IMU sample, integer counts at 1/8192 g, 1/16 deg/s and
+// 0.1 uT (io/wire/raw_text.hpp), with the latest magnetometer sample and "\r\n" line ends as
+// Arduino's println sends them. Lines start once a magnetometer sample exists. No time stamps:
+// a reader assigns t = k / line rate (the IMU rate here).
+class RawTextWriter final : public BufferedCsvWriter {
+ public:
+  using BufferedCsvWriter::BufferedCsvWriter;
+  bool begin(const sim::Simulator&) override { return true; }
+  bool write(const sim::Event& ev) override {
+    if (ev.kind != sim::Event::Kind::Imu) {
+      mag_uT_ = ev.mag.si.mag_sensor_uT;
+      have_mag_ = true;
+      return true;
+    }
+    if (!have_mag_)
+      return true;
+    const ImuSample& s = ev.imu.si;
+    const Eigen::Vector3d acc = s.acc_body_m_s2 / kStandardGravity_m_s2 * wire::kRawAccelCountsPerG;
+    const Eigen::Vector3d gyro = s.gyro_body_rad_s / kDegToRad * wire::kRawGyroCountsPerDegPerSec;
+    const Eigen::Vector3d mag = mag_uT_ / wire::kRawMagMicroTeslaPerCount;
+    append("Raw:%ld,%ld,%ld,%ld,%ld,%ld,%ld,%ld,%ld\r\n", std::lround(acc.x()),
+           std::lround(acc.y()), std::lround(acc.z()), std::lround(gyro.x()), std::lround(gyro.y()),
+           std::lround(gyro.z()), std::lround(mag.x()), std::lround(mag.y()), std::lround(mag.z()));
+    return maybeFlush();
+  }
+
+ private:
+  Eigen::Vector3d mag_uT_ = Eigen::Vector3d::Zero();
+  bool have_mag_ = false;
+};
+
 }  // namespace
 
 std::unique_ptr<OutputWriter> makeCsvLogWriter(ByteSink& sink) {
@@ -104,7 +138,9 @@ std::unique_ptr<OutputWriter> makeStreamWriter(const std::string& format, ByteSi
     return makeCsvLogWriter(sink);
   if (format == "wire")
     return makeWireWriter(sink);
-  error = "unknown output format '" + format + "' (available: csv, wire)";
+  if (format == "raw")
+    return std::make_unique<RawTextWriter>(sink);
+  error = "unknown output format '" + format + "' (available: csv, wire, raw)";
   return nullptr;
 }
 

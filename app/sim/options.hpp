@@ -18,7 +18,7 @@ struct Options {
   std::uint64_t seed = 1;
   std::string out_path;    ///< sensor stream file ("-" = stdout), empty = none
   std::string truth_path;  ///< ground-truth CSV, empty = none
-  std::string format;      ///< csv | wire; empty: csv for --out, wire (binary frames) for --pty
+  std::string format;  ///< csv | wire | raw; empty: csv for --out, wire (binary frames) for --pty
   bool pty = false;
   double realtime = 0.0;           ///< 0 = as fast as possible; --pty defaults to 1
   std::vector<std::string> notes;  ///< adjustments worth telling the user (stderr)

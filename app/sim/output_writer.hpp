@@ -21,7 +21,8 @@ class OutputWriter {
   virtual std::string error() const = 0;
 };
 
-/// Sensor stream writer for a format name ("csv"); nullptr and a message for unknown formats.
+/// Sensor stream writer for a format name ("csv", "wire", "raw"); nullptr and a message for unknown
+/// formats.
 std::unique_ptr<OutputWriter> makeStreamWriter(const std::string& format, ByteSink& sink,
                                                std::string& error);
 

@@ -42,9 +42,25 @@ DataSource::DataSource(QObject* parent)
 
 void DataSource::setDecoding(bool on) {
   if (on && !decoder_)
-    decoder_ = std::make_unique<StreamDecoder>();
+    decoder_ = std::make_unique<StreamDecoder>(decoder_params_);
   else if (!on)
     decoder_.reset();
+}
+
+void DataSource::setStreamDecoderParams(const wire::StreamDecoderParams& params) {
+  decoder_params_ = params;
+  if (decoder_)
+    decoder_ = std::make_unique<StreamDecoder>(decoder_params_);
+}
+
+void DataSource::setStreamFormat(wire::StreamFormat format) {
+  wire::StreamDecoderParams params = decoder_params_;
+  params.format = format;
+  setStreamDecoderParams(params);
+}
+
+wire::StreamFormat DataSource::streamFormat() const {
+  return decoder_ ? decoder_->format() : wire::StreamFormat::Auto;
 }
 
 wire::DecoderCounters DataSource::decoderCounters() const {

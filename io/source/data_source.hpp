@@ -13,6 +13,7 @@
 
 #include "core/types/samples.hpp"
 #include "io/wire/events.hpp"
+#include "io/wire/stream_decoder.hpp"
 
 namespace sins::io {
 
@@ -79,10 +80,21 @@ class DataSource : public QObject {
   /// "serial /dev/ttyUSB0 @ 921600", "simulated device", "replay session.sinsrec".
   virtual QString description() const = 0;
 
-  /// Decode the received bytes into samplesDecoded batches (on by default: binary wire frames).
-  /// Off: bytes only (e.g. a recorder-only pipeline).
+  /// Decode the received bytes into samplesDecoded batches (on by default; the format is detected
+  /// from the data: binary wire frames, Raw: text or CSV text). Off: bytes only (e.g. a
+  /// recorder-only pipeline).
   void setDecoding(bool on);
   bool decoding() const { return decoder_ != nullptr; }
+  /// Decoder settings: the stream format (Auto detects it; Binary, RawText or Csv force it) and
+  /// the per-format options (e.g. the Raw: line rate that gives its samples their times). Takes
+  /// effect from the next byte: the decoder starts afresh. Call before start().
+  void setStreamDecoderParams(const wire::StreamDecoderParams& params);
+  const wire::StreamDecoderParams& streamDecoderParams() const { return decoder_params_; }
+  /// Shorthand for setStreamDecoderParams with only the format changed.
+  void setStreamFormat(wire::StreamFormat format);
+  /// The format the decoder uses: the forced one, the detected one, or Auto while detecting
+  /// (and when decoding is off).
+  wire::StreamFormat streamFormat() const;
   /// Counters of the decoder (all zero when decoding is off).
   wire::DecoderCounters decoderCounters() const;
 
@@ -110,6 +122,7 @@ class DataSource : public QObject {
   SourceState state_ = SourceState::Disconnected;
   QString reason_;
   SourceCounters counters_;
+  wire::StreamDecoderParams decoder_params_;
   std::unique_ptr<StreamDecoder> decoder_;
 };
 

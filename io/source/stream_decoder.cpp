@@ -8,8 +8,8 @@ namespace sins::io {
 
 void StreamDecoder::decode(const QByteArray& chunk, SampleBatch& batch) {
   events_.clear();
-  binary_.feed(reinterpret_cast<const std::uint8_t*>(chunk.constData()),
-               static_cast<std::size_t>(chunk.size()), events_);
+  decoder_.feed(reinterpret_cast<const std::uint8_t*>(chunk.constData()),
+                static_cast<std::size_t>(chunk.size()), events_);
   for (const wire::Event& event : events_) {
     std::visit(
         [&batch](const auto& e) {
@@ -28,7 +28,7 @@ void StreamDecoder::decode(const QByteArray& chunk, SampleBatch& batch) {
         },
         event);
   }
-  batch.decoder = binary_.counters();
+  batch.decoder = decoder_.counters();
 }
 
 }  // namespace sins::io

@@ -21,6 +21,20 @@ const char* toString(StreamFormat f) {
   return "?";
 }
 
+bool streamFormatFromName(std::string_view name, StreamFormat* format) {
+  if (name == "auto")
+    *format = StreamFormat::Auto;
+  else if (name == "binary")
+    *format = StreamFormat::Binary;
+  else if (name == "raw" || name == "raw-text")
+    *format = StreamFormat::RawText;
+  else if (name == "csv")
+    *format = StreamFormat::Csv;
+  else
+    return false;
+  return true;
+}
+
 namespace {
 
 // Offset of the first complete frame with a good CRC, or n.

@@ -2,6 +2,7 @@
 // One decoder for whatever the device sends: binary frames, Raw: text or a CSV text stream,
 // detected from the data (or forced). Same events and counters as the decoders it wraps.
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "io/wire/binary_decoder.hpp"
@@ -13,6 +14,10 @@ namespace sins::wire {
 enum class StreamFormat { Auto, Binary, RawText, Csv };
 
 const char* toString(StreamFormat f);
+
+/// "auto", "binary", "raw" (or "raw-text") and "csv", as the GUI's Protocol choice and the
+/// headless --protocol option spell them. False (and *format untouched) for anything else.
+bool streamFormatFromName(std::string_view name, StreamFormat* format);
 
 struct StreamDecoderParams {
   StreamFormat format = StreamFormat::Auto;  ///< Auto: detect; anything else forces the format

@@ -67,7 +67,11 @@ ConnectionBar::ConnectionBar(QWidget* parent) : QWidget(parent) {
   baud_->setToolTip(tr("Serial baud rate [bit/s]"));
   protocol_ = new QComboBox(this);
   protocol_->addItem(tr("auto"), QStringLiteral("auto"));
-  protocol_->setToolTip(tr("Wire protocol; 'auto' detects it from the stream"));
+  protocol_->addItem(tr("binary"), QStringLiteral("binary"));
+  protocol_->addItem(tr("Raw: text"), QStringLiteral("raw"));
+  protocol_->addItem(tr("CSV text"), QStringLiteral("csv"));
+  protocol_->setToolTip(
+      tr("Stream format; 'auto' detects binary frames, Raw: text or CSV text from the stream"));
   connect_ = new QPushButton(tr("Connect"), this);
   connect_->setObjectName(QStringLiteral("connectButton"));
   connect_->setDefault(true);

@@ -12,7 +12,7 @@ struct ConnectionRequest {
   QString scenario;                           ///< simulated device: scenario name
   QString port_path;                          ///< serial: e.g. "/dev/ttyUSB0"
   int baud = 921600;                          ///< serial
-  QString protocol = QStringLiteral("auto");  ///< wire protocol, "auto" detects it
+  QString protocol = QStringLiteral("auto");  ///< serial: auto (detect), binary, raw or csv
   QString replay_path;                        ///< replay: session file
 };
 

@@ -100,6 +100,14 @@ void FusionWorker::connectSource(const ConnectionRequest& request) {
       s.port = request.port_path;
       s.baud_rate = request.baud;
       source = new io::SerialSource(s, this);  // its QSerialPort is created in start(), here
+      wire::StreamFormat format = wire::StreamFormat::Auto;
+      if (!wire::streamFormatFromName(request.protocol.toStdString(), &format)) {
+        delete source;
+        emit connectionState(ConnectionState::kError,
+                             tr("unknown protocol \"%1\"").arg(request.protocol));
+        return;
+      }
+      source->setStreamFormat(format);
       break;
     }
     case SourceKind::kReplayFile: {

@@ -1,0 +1,99 @@
+// sins-sim --pty --format raw (MotionCal Raw: text lines) -> `sins-studio --headless monitor`:
+// the live serial path detects the text format by itself, assigns Raw: times from --raw-rate,
+// runs the AHRS on it; forcing the wrong format decodes nothing and says so.
+#include <gtest/gtest.h>
+
+#include <QElapsedTimer>
+#include <QProcess>
+
+#include <cstdio>
+
+namespace {
+
+struct RawLink {
+  QProcess sim;
+  QString pty;
+  bool start() {
+    // A static device at 100 Hz, paced in real time (lines = seconds x 100).
+    sim.start(QStringLiteral(SINS_SIM_EXE),
+              {"--scenario", "static", "--duration", "60", "--imu-rate", "100", "--pty", "--format",
+               "raw", "--realtime", "1"});
+    if (!sim.waitForStarted(10000))
+      return false;
+    QElapsedTimer t;
+    t.start();
+    QByteArray out;
+    while (t.elapsed() < 10000) {
+      sim.waitForReadyRead(200);
+      out += sim.readAllStandardOutput();
+      const int at = out.indexOf("PTY ");
+      const int end = out.indexOf('\n', at);
+      if (at >= 0 && end > at) {
+        pty = QString::fromLocal8Bit(out.mid(at + 4, end - at - 4)).trimmed();
+        return true;
+      }
+    }
+    return false;
+  }
+  ~RawLink() {
+    if (sim.state() != QProcess::NotRunning) {
+      sim.terminate();
+      sim.waitForFinished(3000);
+    }
+  }
+};
+
+struct MonitorRun {
+  int exit_code = -1;
+  QString out, err;
+};
+
+MonitorRun monitor(const QString& pty, const QStringList& extra) {
+  QProcess p;
+  p.start(QStringLiteral(SINS_STUDIO_EXE),
+          QStringList{"--headless", "monitor", "--port", pty, "--duration", "4"} + extra);
+  p.waitForFinished(30000);
+  MonitorRun r;
+  r.out = QString::fromLocal8Bit(p.readAllStandardOutput());
+  r.err = QString::fromLocal8Bit(p.readAllStandardError());
+  r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+  return r;
+}
+
+TEST(HeadlessMonitorRaw, SimulatorRawTextOverPtyIsDetectedAndFused) {
+  RawLink link;
+  ASSERT_TRUE(link.start());
+  const MonitorRun r = monitor(link.pty, {"--raw-rate", "100"});
+  std::printf("[headless] monitor on Raw: text:\n%s", r.out.toStdString().c_str());
+  ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
+  EXPECT_TRUE(r.out.contains(QStringLiteral("format raw-text"))) << r.out.toStdString();
+  // About 100 lines/s for 4 s: each line is one IMU and one magnetometer sample.
+  const int at = r.out.indexOf(QStringLiteral("total: "));
+  ASSERT_GE(at, 0);
+  const QStringList words = r.out.mid(at).split(' ');
+  const int imu_at = static_cast<int>(words.indexOf(QStringLiteral("IMU")));
+  ASSERT_GT(imu_at, 0);
+  const double imu = words[imu_at - 1].toDouble();
+  EXPECT_GT(imu, 250.0);
+  EXPECT_LT(imu, 450.0);
+  EXPECT_TRUE(r.out.contains(QStringLiteral("crc errors 0")));
+  // 2 s of static alignment at the nominal 100 Hz times, then an attitude.
+  EXPECT_TRUE(r.out.contains(QStringLiteral("roll "))) << r.out.toStdString();
+}
+
+TEST(HeadlessMonitorRaw, ForcedFormatsAreObeyed) {
+  RawLink link;
+  ASSERT_TRUE(link.start());
+  const MonitorRun raw = monitor(link.pty, {"--protocol", "raw", "--duration", "2"});
+  EXPECT_EQ(raw.exit_code, 0) << raw.err.toStdString();
+  EXPECT_TRUE(raw.out.contains(QStringLiteral("format raw-text")));
+  // Raw: text read as binary frames: nothing decodes, the monitor says so and fails.
+  const MonitorRun binary = monitor(link.pty, {"--protocol", "binary", "--duration", "2"});
+  EXPECT_EQ(binary.exit_code, 1);
+  EXPECT_TRUE(binary.err.contains(QStringLiteral("no samples"))) << binary.err.toStdString();
+  const MonitorRun bad = monitor(link.pty, {"--protocol", "morse"});
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_TRUE(bad.err.contains(QStringLiteral("--protocol"))) << bad.err.toStdString();
+}
+
+}  // namespace
