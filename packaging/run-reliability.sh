@@ -1,14 +1,24 @@
 #!/usr/bin/env bash
-# The long reliability checks of docs/reliability.md: every libFuzzer target for a while from its
-# seed corpus, the whole suite under ASan + UBSan, and the worker-thread and io tests under TSan.
-# Usage: packaging/run-reliability.sh [SECONDS_PER_FUZZ_TARGET]   (default 30)
+# The reliability phases of CI (packaging/run-tests.sh runs them after the ci phase; see
+# docs/reliability.md). Each phase is timed and prints one summary line; the first failure fails
+# the script with a non-zero exit:
+#   asan build   everything, ASan + UBSan (-O1 -g1, -fno-sanitize-recover=all)
+#   asan tests   the whole suite except the soak run, LeakSanitizer on, GUI tests under Xvfb
+#   tsan build   only the io, reliability and worker-thread test executables (and their libraries)
+#   tsan tests   those executables, the worker-thread GUI test under Xvfb
+#   fuzz build   the six libFuzzer targets (clang, ASan + UBSan)
+#   fuzz run     each target SECONDS from its seed corpus (default 45)
+# Usage: packaging/run-reliability.sh [SECONDS_PER_FUZZ_TARGET]
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source packaging/phase.sh
 bash packaging/install-deps.sh
-seconds="${1:-30}"
-echo "== fuzz: every libFuzzer target for ${seconds} s from its seed corpus"
-bash tests/fuzz/run-fuzzers.sh "$seconds"
-echo "== ASan + UBSan: the whole suite"
-bash tests/reliability/sanitizers/run-sanitizers.sh asan
-echo "== TSan: worker-thread and io tests"
-bash tests/reliability/sanitizers/run-sanitizers.sh tsan
+seconds="${1:-45}"
+san=tests/reliability/sanitizers/run-sanitizers.sh
+
+run_phase "asan build" bash "$san" asan-build
+run_phase "asan tests" bash "$san" asan-test
+run_phase "tsan build" bash "$san" tsan-build
+run_phase "tsan tests" bash "$san" tsan-test
+run_phase "fuzz build" bash tests/fuzz/run-fuzzers.sh --build-only
+run_phase "fuzz run (6 x ${seconds} s)" bash tests/fuzz/run-fuzzers.sh --no-build "$seconds"

@@ -1,21 +1,20 @@
 #!/usr/bin/env bash
-# README command 2: install dependencies, build everything (warnings are errors), prove that
-# sins_core builds without Qt, and run the whole test suite. Exits non-zero on any failure.
+# README command 2: install dependencies; prove that sins_core builds without Qt; build everything
+# (warnings are errors) and run the whole test suite; build and check the Debian package; then the
+# reliability phases (packaging/run-reliability.sh): the whole suite under ASan + UBSan, the io and
+# worker-thread tests under TSan, and a short libFuzzer run of every fuzz target.
+# Each phase prints one summary line (wall and CPU time); the first failure stops the script with
+# a non-zero exit. docs/reliability.md lists the measured phase times.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source packaging/phase.sh
 
 bash packaging/install-deps.sh
 
-echo "== core without Qt (SINS_WITH_QT=OFF)"
-cmake --preset core-only >/dev/null
-cmake --build --preset core-only
-ctest --preset core-only
-
-echo "== full build"
-cmake --preset ci >/dev/null
-cmake --build --preset ci
-echo "== test suite (unit, integration, gui under Xvfb)"
-ctest --preset ci
-
-echo "== Debian package: build, lintian, install, run the installed binaries"
-bash packaging/build-deb.sh build/ci
+run_phase "core without Qt" bash -c \
+  'cmake --preset core-only >/dev/null && cmake --build --preset core-only && ctest --preset core-only'
+run_phase "ci build" bash -c 'cmake --preset ci >/dev/null && cmake --build --preset ci'
+run_phase "ci tests" ctest --preset ci
+run_phase "debian package" bash packaging/build-deb.sh build/ci
+bash packaging/run-reliability.sh "${SINS_FUZZ_SECONDS:-45}"
+print_phase_summary

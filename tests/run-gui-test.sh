@@ -2,6 +2,12 @@
 # Runs one Qt Test executable on a real X server: the caller's display if there is one,
 # otherwise a private Xvfb (software OpenGL through Mesa llvmpipe).
 set -euo pipefail
+# Under ASan (tests/reliability/sanitizers/run-sanitizers.sh sets ASAN_OPTIONS): unwind malloc
+# stacks through Mesa's frame-pointer-less code, so the LeakSanitizer suppression of Mesa's
+# driver state (lsan.supp) can see the libGLX_mesa frames.
+if [ -n "${ASAN_OPTIONS:-}" ]; then
+  export ASAN_OPTIONS="${ASAN_OPTIONS}:fast_unwind_on_malloc=0"
+fi
 if [ -n "${DISPLAY:-}" ]; then
   exec "$@"
 fi

@@ -141,12 +141,9 @@ int runFuse(const QStringList& args) {
     return fail(kCommand, prof.error);
   params.dr = prof.profile.params;
   bool cal_accepted = true;
-  if (parser.isSet(calibration)) {
-    calib::MagCalibration cal;
-    if (!loadCalibration(parser.value(calibration), &cal, &cal_accepted, &error))
-      return fail(kCommand, error);
-    params.mag_calibration = cal;
-  }
+  if (parser.isSet(calibration) &&
+      !applyCalibrationFile(parser.value(calibration), &params, &cal_accepted, &error))
+    return fail(kCommand, error);
 
   OutputFile track;
   if (parser.isSet(out) && !track.open(parser.value(out), &error))

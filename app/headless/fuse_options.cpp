@@ -83,4 +83,15 @@ bool loadCalibration(const QString& path, calib::MagCalibration* calibration, bo
   return true;
 }
 
+bool applyCalibrationFile(const QString& path, pipeline::PipelineParams* params, bool* accepted,
+                          std::string* error) {
+  calib::MagCalibration loaded;
+  bool loaded_accepted = true;
+  if (!loadCalibration(path, &loaded, &loaded_accepted, error))
+    return false;
+  params->mag_calibration = loaded;
+  *accepted = loaded_accepted;
+  return true;
+}
+
 }  // namespace sins::headless

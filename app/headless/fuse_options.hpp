@@ -17,8 +17,14 @@ bool parseNavFrame(const QString& name, ahrs::NavFrame* frame, std::string* erro
 /// profile file. ok == false with the reason (listing the built-in names) otherwise.
 dr::ProfileResult loadProfile(const QString& name_or_file);
 
-/// Reads a calibration JSON file (validated). False with *error naming the file.
+/// Reads a calibration JSON file (validated). False with *error naming the file and the bad
+/// fields; *calibration and *accepted are then left as they were.
 bool loadCalibration(const QString& path, calib::MagCalibration* calibration, bool* accepted,
                      std::string* error);
+
+/// Loads a calibration file as the calibration `params` (the pipeline's settings) use from now
+/// on. On any error *params is left as it was: the calibration in use stays in use.
+bool applyCalibrationFile(const QString& path, pipeline::PipelineParams* params, bool* accepted,
+                          std::string* error);
 
 }  // namespace sins::headless

@@ -84,12 +84,10 @@ int runMonitor(const QStringList& args) {
   }
   pipeline::PipelineParams params;
   if (parser.isSet(calibration)) {
-    calib::MagCalibration cal;
     bool accepted = true;
     std::string error;
-    if (!loadCalibration(parser.value(calibration), &cal, &accepted, &error))
+    if (!applyCalibrationFile(parser.value(calibration), &params, &accepted, &error))
       return fail(kCommand, error);
-    params.mag_calibration = cal;
   }
 
   io::SerialSource source(settings);

@@ -8,10 +8,12 @@
 #include <QJsonObject>
 #include <QSaveFile>
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <sstream>
 
+#include "io/file/write_fully.hpp"
 #include "sins/version.hpp"
 
 namespace sins::io {
@@ -283,6 +285,38 @@ std::string magCalibrationToJson(const MagCalibrationRecord& rec) {
   return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
 }
 
+namespace {
+
+/// The last object key that starts before byte `end` of `json` ("" if none): the field where a
+/// truncated or broken file stopped making sense.
+std::string lastKeyBefore(const std::string& json, std::size_t end) {
+  end = std::min(end, json.size());
+  std::string last;
+  for (std::size_t i = 0; i < end; ++i) {
+    if (json[i] != '"')
+      continue;
+    std::string text;
+    std::size_t j = i + 1;
+    for (; j < end && json[j] != '"'; ++j) {
+      if (json[j] == '\\')
+        ++j;  // an escaped character, e.g. \"
+      if (j < end)
+        text += json[j];
+    }
+    if (j >= end)
+      break;
+    std::size_t k = j + 1;
+    while (k < end && std::isspace(static_cast<unsigned char>(json[k])))
+      ++k;
+    if (k < end && json[k] == ':')
+      last = std::move(text);
+    i = j;
+  }
+  return last;
+}
+
+}  // namespace
+
 MagCalibrationFileResult magCalibrationFromJson(const std::string& json) {
   QJsonParseError parse_error;
   const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(json), &parse_error);
@@ -290,6 +324,10 @@ MagCalibrationFileResult magCalibrationFromJson(const std::string& json) {
     MagCalibrationFileResult r;
     r.error = "not a JSON object: " + parse_error.errorString().toStdString() + " at byte " +
               std::to_string(parse_error.offset);
+    const std::string field =
+        lastKeyBefore(json, static_cast<std::size_t>(std::max(0, parse_error.offset)));
+    if (!field.empty())
+      r.error += ", in or after field '" + field + "'";
     return r;
   }
   std::string errors;
@@ -565,16 +603,11 @@ std::string writeTextFileAtomically(const QString& path, const std::string& text
     return "cannot open " + path.toStdString() +
            " for writing: " + file.errorString().toStdString();
   }
-  const auto size = static_cast<qint64>(text.size());
-  qint64 written = file.write(text.data(), size);
-  if (written >= 0 && written < size) {
-    // A partial write sets no error; writing the rest fails with the reason (e.g. EFBIG).
-    written += std::max<qint64>(0, file.write(text.data() + written, size - written));
-  }
-  if (written != size) {
-    const std::string why = file.errorString().toStdString();
+  const WriteOutcome w = writeFully(file, text.data(), static_cast<qint64>(text.size()));
+  if (!w.ok()) {
     file.cancelWriting();
-    return "cannot write " + path.toStdString() + ": " + why;
+    return "cannot write " + path.toStdString() + " (stopped at byte " + std::to_string(w.written) +
+           "): " + w.error.toStdString();
   }
   if (!file.commit()) {
     return "cannot save " + path.toStdString() + ": " + file.errorString().toStdString();

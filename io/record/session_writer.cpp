@@ -2,6 +2,7 @@
 
 #include <QJsonDocument>
 
+#include "io/file/write_fully.hpp"
 #include "io/wire/crc_table.hpp"
 #include "io/wire/sins_crc.h"
 
@@ -91,14 +92,13 @@ bool SessionWriter::close() {
 }
 
 bool SessionWriter::writeAll(const QByteArray& bytes) {
-  const qint64 n = file_.write(bytes);
-  if (n > 0)
-    bytes_written_ += n;
-  if (n != bytes.size()) {
-    error_ = QStringLiteral("write to session file %1 failed after %2 bytes: %3")
+  const WriteOutcome w = writeFully(file_, bytes.constData(), bytes.size());
+  bytes_written_ += w.written;
+  if (!w.ok()) {
+    error_ = QStringLiteral("write to session file %1 failed at byte %2: %3")
                  .arg(file_.fileName())
                  .arg(bytes_written_)
-                 .arg(file_.errorString());
+                 .arg(w.error);
     return false;
   }
   return true;

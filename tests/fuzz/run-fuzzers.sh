@@ -4,18 +4,27 @@
 # directory). Exits non-zero if any target crashes, leaks, hits UB or breaks an invariant; the
 # crashing input is left in build/fuzz/artifacts/.
 #
-#   tests/fuzz/run-fuzzers.sh [SECONDS_PER_TARGET (30)] [BUILD_DIR (build/fuzz)]
+#   tests/fuzz/run-fuzzers.sh [--build-only|--no-build] [SECONDS_PER_TARGET (45)] [BUILD_DIR (build/fuzz)]
 #
-# Builds the preset first (cmake --preset fuzz; cmake --build --preset fuzz). For long runs see
-# docs/reliability.md (e.g. SECONDS_PER_TARGET=3600, or -jobs/-workers by hand).
+# Builds the preset first (cmake --preset fuzz; cmake --build --preset fuzz) unless --no-build;
+# --build-only stops after it (CI times the two apart). For long runs see docs/reliability.md
+# (e.g. SECONDS_PER_TARGET=3600, or -jobs/-workers by hand).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-seconds=${1:-30}
+mode=all
+case "${1:-}" in
+  --build-only) mode=build; shift ;;
+  --no-build) mode=run; shift ;;
+esac
+seconds=${1:-45}
 build=${2:-build/fuzz}
 targets=(binary_decoder text_decoders sensor_import dr_profile noise_tuning calibration_file)
 
-cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz
+if [[ $mode != run ]]; then
+  cmake --preset fuzz >/dev/null
+  cmake --build --preset fuzz
+fi
+[[ $mode == build ]] && exit 0
 
 mkdir -p "$build/artifacts"
 failed=()

@@ -79,9 +79,14 @@ TEST(Recorder, WriteErrorIsReportedAcquisitionContinuesFileKeepsThePrefix) {
   EXPECT_EQ(delivered, stream) << "acquisition must continue after the recording failed";
   EXPECT_EQ(source.state(), SourceState::Finished);
   ASSERT_EQ(errors.size(), 1);
-  EXPECT_NE(errors[0].indexOf("failed"), -1) << errors[0].toStdString();
+  // The OS's reason (EFBIG), the file and how far it got; never Qt's "Unknown error" of a short
+  // write.
+  const qint64 size = QFileInfo(path).size();
+  EXPECT_EQ(errors[0], QStringLiteral("write to session file %1 failed at byte %2: File too large")
+                           .arg(path)
+                           .arg(size));
   EXPECT_FALSE(rec.isRecording());
-  EXPECT_LE(QFileInfo(path).size(), static_cast<qint64>(kLimit));
+  EXPECT_LE(size, static_cast<qint64>(kLimit));
 
   SessionReader r;
   ASSERT_TRUE(r.open(path)) << r.error().toStdString();
@@ -90,6 +95,18 @@ TEST(Recorder, WriteErrorIsReportedAcquisitionContinuesFileKeepsThePrefix) {
   for (std::size_t i = 0; i < r.chunks().size(); ++i)
     recorded.append(*r.readChunk(i));
   EXPECT_EQ(recorded, stream.left(recorded.size()));
+}
+
+// /dev/full fails every write(2) with ENOSPC: a full disk, reported as such.
+TEST(Recorder, FullDiskIsReportedAsNoSpaceLeftOnDevice) {
+  coreApp();
+  if (!QFileInfo::exists(QStringLiteral("/dev/full")))
+    GTEST_SKIP() << "no /dev/full";
+  Recorder rec;
+  EXPECT_FALSE(rec.start(QStringLiteral("/dev/full"), makeSessionHeader(kStreamFormatAuto, "t")));
+  EXPECT_EQ(
+      rec.error(),
+      QStringLiteral("write to session file /dev/full failed at byte 0: No space left on device"));
 }
 
 TEST(Recorder, UnwritablePathFailsAtStartWithTheReason) {

@@ -94,7 +94,9 @@ TEST(CorruptFiles, FailedWriteOfANewCalibrationLeavesThePreviousFileInUse) {
   child.readAll();
   ASSERT_EQ(child.wait(), 0);
   const std::string error = child.value("error");
-  EXPECT_NE(error.find("cannot write"), std::string::npos) << "the failed write must be reported";
+  EXPECT_EQ(error.rfind("cannot write " + path.toStdString() + " (stopped at byte ", 0), 0)
+      << error;
+  EXPECT_NE(error.find("): File too large"), std::string::npos) << error;
   std::cout << "calibration write error: " << error << "\n";
 
   const io::MagCalibrationFileResult now = io::readMagCalibrationJsonFile(path);

@@ -122,7 +122,10 @@ TEST(RecordingFaults, FileSizeLimitStopsTheRecordingWithAClearErrorAcquisitionCo
   const std::string error = child.value("error");
   EXPECT_FALSE(error.empty()) << "the write error must be reported";
   std::cout << "recording error: " << error << "\n";
-  EXPECT_NE(error.find("failed"), std::string::npos) << error;
+  // The OS's reason, the file and the byte offset reached (the file's size), not "Unknown error".
+  const std::string expected = "write to session file " + path.toStdString() + " failed at byte " +
+                               std::to_string(QFileInfo(path).size()) + ": File too large";
+  EXPECT_EQ(error, expected);
   EXPECT_EQ(child.number("recording"), 0);
   // Acquisition continued: many more samples were decoded after the recording failed.
   ASSERT_GT(child.number("imu_at_failure"), 0);

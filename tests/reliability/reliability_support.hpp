@@ -1,27 +1,20 @@
 #pragma once
-// Helpers for the fault-injection tests: the io tests' event-loop helpers, a pseudo-terminal the
-// test drives as the device, and wire frames of known samples.
-#include <QCoreApplication>
-#include <QElapsedTimer>
-#include <QThread>
+// Helpers for the fault-injection tests: the io tests' event-loop helpers and pseudo-terminal
+// (the test drives it as the device), and wire frames of known samples.
+#include <QByteArray>
 
-#include <fcntl.h>
-#include <pty.h>
-#include <termios.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstdint>
-#include <functional>
 #include <vector>
 
 #include "io/io_test_support.hpp"
+#include "io/pty_pair.hpp"
 #include "io/wire/frame_writer.hpp"
 
 namespace sins::reliability {
 
 // The event-loop helpers are the io tests' own (one QCoreApplication per process either way).
 using io::test::coreApp;
+using io::test::Pty;
 using io::test::spinFor;
 using io::test::spinUntil;
 
@@ -42,47 +35,5 @@ inline QByteArray deviceFrames(int first, int n) {
   return QByteArray(reinterpret_cast<const char*>(bytes.data()),
                     static_cast<qsizetype>(bytes.size()));
 }
-
-/// A pty whose master the test holds (the device side); the source opens the slave by path.
-struct Pty {
-  int master = -1;
-  QString slave_path;
-  bool open() {
-    int slave = -1;
-    char name[256] = {};
-    if (openpty(&master, &slave, name, nullptr, nullptr) != 0)
-      return false;
-    termios t{};
-    tcgetattr(slave, &t);
-    cfmakeraw(&t);
-    tcsetattr(slave, TCSANOW, &t);
-    ::close(slave);
-    fcntl(master, F_SETFL, fcntl(master, F_GETFL) | O_NONBLOCK);
-    slave_path = QString::fromLocal8Bit(name);
-    return true;
-  }
-  /// Writes everything, running the event loop while the pty buffer is full. False on error.
-  bool write(const QByteArray& b) const {
-    qsizetype done = 0;
-    QElapsedTimer t;
-    t.start();
-    while (done < b.size() && t.elapsed() < 3000) {
-      const ssize_t n = ::write(master, b.constData() + done, static_cast<size_t>(b.size() - done));
-      if (n > 0)
-        done += n;
-      else if (n < 0 && errno != EAGAIN)
-        return false;
-      else
-        spinFor(1);
-    }
-    return done == b.size();
-  }
-  void close() {
-    if (master >= 0)
-      ::close(master);
-    master = -1;
-  }
-  ~Pty() { close(); }
-};
 
 }  // namespace sins::reliability

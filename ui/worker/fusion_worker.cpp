@@ -184,6 +184,14 @@ void FusionWorker::record(const QString& path) {
     return;
   }
   connect(source_.data(), &io::DataSource::bytesReceived, recorder, &io::Recorder::append);
+  // A write error (disk full, file size limit) stops the recording; acquisition goes on and the
+  // user sees the OS's reason with the file and the byte it got to.
+  connect(recorder, &io::Recorder::recordingFailed, this, [this](const QString& error) {
+    const ConnectionState state =
+        source_ ? toConnectionState(source_->state()) : ConnectionState::kDisconnected;
+    emit connectionState(state, tr("recording failed: %1").arg(error));
+    sendStatus();
+  });
   recorder_ = recorder;
   sendStatus();
 }

@@ -1,48 +1,64 @@
 #!/usr/bin/env bash
-# Sanitizer runs of the test suite (CI step; see docs/reliability.md).
-#   run-sanitizers.sh asan   ASan + UBSan (-O1), the whole suite except the soak run
-#   run-sanitizers.sh tsan   TSan (-O1), the worker-thread and io test executables
-# Exits non-zero on any sanitizer report or test failure.
+# Sanitizer runs of the test suite (CI phases of packaging/run-reliability.sh; docs/reliability.md).
+#   run-sanitizers.sh asan-build   build everything with ASan + UBSan (-O1 -g1)
+#   run-sanitizers.sh asan-test    the whole suite except the soak run (GUI tests under Xvfb)
+#   run-sanitizers.sh tsan-build   build only the TSan executables below (and their libraries)
+#   run-sanitizers.sh tsan-test    the io, reliability and worker-thread tests under TSan
+#   run-sanitizers.sh asan|tsan    build, then test
+# UBSan is compiled with -fno-sanitize-recover=all (cmake/SinsTargetOptions.cmake): any undefined
+# behaviour aborts the test. Exits non-zero on any sanitizer report or test failure.
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
-here=tests/reliability/sanitizers
-which=${1:?usage: run-sanitizers.sh asan|tsan}
+here=$PWD/tests/reliability/sanitizers
+which=${1:?usage: run-sanitizers.sh asan-build|asan-test|tsan-build|tsan-test|asan|tsan}
 
-# Builds only the targets that exist in this tree (the list grows as modules land).
-build_existing() {
-  local preset=$1; shift
-  local available wanted=()
-  available=$(cmake --build --preset "$preset" --target help)
-  for t in "$@"; do
-    if grep -q "^$t:" <<<"$available"; then wanted+=("$t"); fi
+# The executables with the io layer (serial port, recorder, replay, fault tests) and the one
+# that runs the FusionWorker on its WorkerThread (the only code with threads of its own).
+tsan_exes=(sins_io_tests sins_reliability_tests main_window_worker_test)
+
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$here/lsan.supp:print_suppressions=0"
+export TSAN_OPTIONS="suppressions=$here/tsan.supp:halt_on_error=1:second_deadlock_stack=1"
+
+asan_build() {
+  cmake --preset asan >/dev/null
+  cmake --build --preset asan # everything the suite runs (benchmarks are off in this preset)
+}
+asan_test() {
+  ctest --preset asan -LE soak
+}
+tsan_build() {
+  cmake --preset tsan >/dev/null
+  cmake --build --preset tsan --target "${tsan_exes[@]}"
+}
+tsan_test() {
+  local failed=() exe path
+  for exe in "${tsan_exes[@]}"; do
+    path=build/tsan/tests/$exe
+    echo "== TSan: $exe"
+    if [[ $exe == sins_*_tests ]]; then
+      "$path" --gtest_brief=1 || failed+=("$exe")
+    else
+      bash tests/run-gui-test.sh "$path" || failed+=("$exe")
+    fi
   done
-  echo "building (${preset}): ${wanted[*]}"
-  cmake --build --preset "$preset" --target "${wanted[@]}"
+  if ((${#failed[@]})); then
+    echo "TSan runs that failed: ${failed[*]}" >&2
+    return 1
+  fi
+  echo "TSan: ${#tsan_exes[@]} executables clean"
 }
 
 case "$which" in
-  asan)
-    cmake --preset asan >/dev/null
-    cmake --build --preset asan  # everything the suite runs (benchmarks are off in this preset)
-    export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
-    export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-    export LSAN_OPTIONS="suppressions=$PWD/$here/lsan.supp:print_suppressions=0"
-    ctest --preset asan -LE soak
-    ;;
-  tsan)
-    cmake --preset tsan >/dev/null
-    exes=(sins_io_tests sins_reliability_tests sins_headless_tests)
-    build_existing tsan "${exes[@]}"
-    export TSAN_OPTIONS="suppressions=$PWD/$here/tsan.supp:halt_on_error=1:second_deadlock_stack=1"
-    for exe in "${exes[@]}"; do
-      path=build/tsan/tests/$exe
-      [[ -x $path ]] || continue
-      echo "== TSan: $exe"
-      "$path" --gtest_brief=1
-    done
-    ;;
+  asan-build) asan_build ;;
+  asan-test) asan_test ;;
+  tsan-build) tsan_build ;;
+  tsan-test) tsan_test ;;
+  asan) asan_build && asan_test ;;
+  tsan) tsan_build && tsan_test ;;
   *)
-    echo "unknown sanitizer run '$which' (asan or tsan)" >&2
+    echo "unknown sanitizer run '$which'" >&2
     exit 2
     ;;
 esac
