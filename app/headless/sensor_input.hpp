@@ -4,6 +4,8 @@
 // from the header or forced), MotionCal Raw: text, raw binary wire frames, or a session
 // recording (.sinsrec, any stream format inside). Uses io/wire's parsers and decoders, the same
 // ones its whole-file importer uses; bad rows are counted (first few kept with line numbers).
+#include <QCommandLineOption>
+#include <QCommandLineParser>
 #include <QString>
 
 #include <cstdint>
@@ -53,10 +55,22 @@ struct InputSummary {
 InputSummary readSensorInput(const QString& path, const InputOptions& options,
                              const InputSink& sink);
 
-/// Units options shared by the commands that read CSV: "--time-unit s|ms|us",
-/// "--gyro-unit rad/s|deg/s", "--acc-unit m/s2|g", "--mag-unit uT|nT|G". Empty string: not set.
-/// Returns false with *error for an unknown unit.
-bool parseUnitOverrides(const QString& time, const QString& gyro, const QString& acc,
-                        const QString& mag, wire::CsvUnitOverrides* units, std::string* error);
+/// The input options shared by the commands that read sensor files: "--input FILE",
+/// "--format auto|csv|raw|binary|session", the CSV units "--time-unit s|ms|us",
+/// "--gyro-unit rad/s|deg/s", "--acc-unit m/s2|g", "--mag-unit uT|nT|G", and "--raw-rate HZ".
+/// Declared once here so every command spells, documents and checks them the same way.
+class SensorInputOptions {
+ public:
+  SensorInputOptions();
+  void addTo(QCommandLineParser& parser) const;
+  bool hasInput(const QCommandLineParser& parser) const { return parser.isSet(input_); }
+  QString inputPath(const QCommandLineParser& parser) const { return parser.value(input_); }
+  /// Fills *options from the parsed options. False with *error for an unknown format or unit, or
+  /// a raw rate that is not a positive number.
+  bool read(const QCommandLineParser& parser, InputOptions* options, std::string* error) const;
+
+ private:
+  QCommandLineOption input_, format_, time_, gyro_, acc_, mag_, raw_rate_;
+};
 
 }  // namespace sins::headless
