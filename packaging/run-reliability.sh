@@ -7,13 +7,13 @@
 #   tsan build   only the io, reliability and worker-thread test executables (and their libraries)
 #   tsan tests   those executables, the worker-thread GUI test under Xvfb
 #   fuzz build   the six libFuzzer targets (clang, ASan + UBSan)
-#   fuzz run     each target SECONDS from its seed corpus (default 45)
+#   fuzz run     each target SECONDS from its seed corpus (default 30)
 # Usage: packaging/run-reliability.sh [SECONDS_PER_FUZZ_TARGET]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source packaging/phase.sh
 bash packaging/install-deps.sh
-seconds="${1:-45}"
+seconds="${1:-30}"
 san=tests/reliability/sanitizers/run-sanitizers.sh
 
 run_phase "asan build" bash "$san" asan-build

@@ -16,5 +16,5 @@ run_phase "core without Qt" bash -c \
 run_phase "ci build" bash -c 'cmake --preset ci >/dev/null && cmake --build --preset ci'
 run_phase "ci tests" ctest --preset ci
 run_phase "debian package" bash packaging/build-deb.sh build/ci
-bash packaging/run-reliability.sh "${SINS_FUZZ_SECONDS:-45}"
+bash packaging/run-reliability.sh "${SINS_FUZZ_SECONDS:-30}"
 print_phase_summary

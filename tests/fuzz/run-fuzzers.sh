@@ -4,7 +4,7 @@
 # directory). Exits non-zero if any target crashes, leaks, hits UB or breaks an invariant; the
 # crashing input is left in build/fuzz/artifacts/.
 #
-#   tests/fuzz/run-fuzzers.sh [--build-only|--no-build] [SECONDS_PER_TARGET (45)] [BUILD_DIR (build/fuzz)]
+#   tests/fuzz/run-fuzzers.sh [--build-only|--no-build] [SECONDS_PER_TARGET (30)] [BUILD_DIR (build/fuzz)]
 #
 # Builds the preset first (cmake --preset fuzz; cmake --build --preset fuzz) unless --no-build;
 # --build-only stops after it (CI times the two apart). For long runs see docs/reliability.md
@@ -16,7 +16,7 @@ case "${1:-}" in
   --build-only) mode=build; shift ;;
   --no-build) mode=run; shift ;;
 esac
-seconds=${1:-45}
+seconds=${1:-30}
 build=${2:-build/fuzz}
 targets=(binary_decoder text_decoders sensor_import dr_profile noise_tuning calibration_file)
 

@@ -16,16 +16,16 @@ which=${1:?usage: run-sanitizers.sh asan-build|asan-test|tsan-build|tsan-test|as
 # that runs the FusionWorker on its WorkerThread (the only code with threads of its own).
 tsan_exes=(sins_io_tests sins_reliability_tests main_window_worker_test)
 
-export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-export LSAN_OPTIONS="suppressions=$here/lsan.supp:print_suppressions=0"
-export TSAN_OPTIONS="suppressions=$here/tsan.supp:halt_on_error=1:second_deadlock_stack=1"
-
 asan_build() {
   cmake --preset asan >/dev/null
   cmake --build --preset asan # everything the suite runs (benchmarks are off in this preset)
 }
 asan_test() {
+  # No strict_string_checks: it flags libxkbcommon-x11's legitimate strndup() of an unterminated
+  # xcb reply buffer (inside QApplication's xcb plugin), so every GUI test would abort at start.
+  export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1:check_initialization_order=1"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  export LSAN_OPTIONS="suppressions=$here/lsan.supp:print_suppressions=0"
   ctest --preset asan -LE soak
 }
 tsan_build() {
@@ -33,6 +33,7 @@ tsan_build() {
   cmake --build --preset tsan --target "${tsan_exes[@]}"
 }
 tsan_test() {
+  export TSAN_OPTIONS="suppressions=$here/tsan.supp:halt_on_error=1:second_deadlock_stack=1"
   local failed=() exe path
   for exe in "${tsan_exes[@]}"; do
     path=build/tsan/tests/$exe
