@@ -4,8 +4,8 @@
 # the script with a non-zero exit:
 #   asan build   everything, ASan + UBSan (-O1 -g1, -fno-sanitize-recover=all)
 #   asan tests   the whole suite except the soak run, LeakSanitizer on, GUI tests under Xvfb
-#   tsan build   only the io, reliability and worker-thread test executables (and their libraries)
-#   tsan tests   those executables, the worker-thread GUI test under Xvfb
+#   tsan build   only the io and io fault test executables (and their libraries)
+#   tsan tests   sins_io_tests and sins_reliability_tests
 #   fuzz build   the six libFuzzer targets (clang, ASan + UBSan)
 #   fuzz run     each target SECONDS from its seed corpus (default 30)
 # Usage: packaging/run-reliability.sh [SECONDS_PER_FUZZ_TARGET]

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # README command 2: install dependencies; prove that sins_core builds without Qt; build everything
 # (warnings are errors) and run the whole test suite; build and check the Debian package; then the
-# reliability phases (packaging/run-reliability.sh): the whole suite under ASan + UBSan, the io and
-# worker-thread tests under TSan, and a short libFuzzer run of every fuzz target.
+# reliability phases (packaging/run-reliability.sh): the whole suite under ASan + UBSan, the io
+# tests under TSan, and a short libFuzzer run of every fuzz target.
 # Each phase prints one summary line (wall and CPU time); the first failure stops the script with
 # a non-zero exit. docs/reliability.md lists the measured phase times.
 set -euo pipefail

@@ -3,7 +3,7 @@
 #   run-sanitizers.sh asan-build   build everything with ASan + UBSan (-O1 -g1)
 #   run-sanitizers.sh asan-test    the whole suite except the soak run (GUI tests under Xvfb)
 #   run-sanitizers.sh tsan-build   build only the TSan executables below (and their libraries)
-#   run-sanitizers.sh tsan-test    the io, reliability and worker-thread tests under TSan
+#   run-sanitizers.sh tsan-test    the io and io fault (reliability) tests under TSan
 #   run-sanitizers.sh asan|tsan    build, then test
 # UBSan is compiled with -fno-sanitize-recover=all (cmake/SinsTargetOptions.cmake): any undefined
 # behaviour aborts the test. Exits non-zero on any sanitizer report or test failure.
@@ -12,9 +12,11 @@ cd "$(dirname "$0")/../../.."
 here=$PWD/tests/reliability/sanitizers
 which=${1:?usage: run-sanitizers.sh asan-build|asan-test|tsan-build|tsan-test|asan|tsan}
 
-# The executables with the io layer (serial port, recorder, replay, fault tests) and the one
-# that runs the FusionWorker on its WorkerThread (the only code with threads of its own).
-tsan_exes=(sins_io_tests sins_reliability_tests main_window_worker_test)
+# The io tests and the io fault tests (serial port over a pty, recorder, replay, unplug,
+# stall, disk full, kill). The worker-thread GUI test (main_window_worker_test) is left out:
+# with Debian's uninstrumented Qt it times out and reports only inside Qt (docs/reliability.md,
+# "TSan and the worker thread").
+tsan_exes=(sins_io_tests sins_reliability_tests)
 
 asan_build() {
   cmake --preset asan >/dev/null
