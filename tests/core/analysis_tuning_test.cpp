@@ -146,7 +146,10 @@ TEST(AnalysisTuning, MissingKeysAndWrongFormatAreReported) {
   EXPECT_NE(future.error.find("unsupported format"), std::string::npos) << future.error;
 
   EXPECT_FALSE(parseNoiseTuning("").ok);
-  EXPECT_FALSE(parseNoiseTuning(std::string("\0\xff\xfe garbage", 13)).ok);
+  // The length comes from the literal (11 bytes + NUL): a hard-coded 13 read past its end
+  // (found by ASan).
+  constexpr char kBinary[] = "\0\xff\xfe garbage";
+  EXPECT_FALSE(parseNoiseTuning(std::string(kBinary, sizeof kBinary - 1)).ok);
   const NoiseTuningParse zero_rate =
       parseNoiseTuning(withLine("sample_rate_hz", "sample_rate_hz = 0"));
   EXPECT_FALSE(zero_rate.ok);
