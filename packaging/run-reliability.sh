@@ -2,8 +2,9 @@
 # The reliability phases of CI (packaging/run-tests.sh runs them after the ci phase; see
 # docs/reliability.md). Each phase is timed and prints one summary line; the first failure fails
 # the script with a non-zero exit:
-#   asan build   everything, ASan + UBSan (-O1 -g1, -fno-sanitize-recover=all)
-#   asan tests   the whole suite except the soak run, LeakSanitizer on, GUI tests under Xvfb
+#   asan build   the core, wire, io, headless and io fault test executables, ASan + UBSan
+#                (-O1 -g1, -fno-sanitize-recover=all)
+#   asan tests   those five executables, LeakSanitizer on
 #   tsan build   only the io and io fault test executables (and their libraries)
 #   tsan tests   sins_io_tests and sins_reliability_tests
 #   fuzz build   the six libFuzzer targets (clang, ASan + UBSan)

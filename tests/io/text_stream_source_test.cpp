@@ -4,12 +4,6 @@
 // real pseudo-terminal (SerialSource). Raw: lines carry no time: line k gets t = k / rate.
 #include <QBuffer>
 
-#include <fcntl.h>
-#include <pty.h>
-#include <termios.h>
-#include <unistd.h>
-#include <cerrno>
-
 #include <gtest/gtest.h>
 
 #include <random>
@@ -20,6 +14,7 @@
 #include "io/wire/frame_writer.hpp"
 #include "io/wire/raw_text.hpp"
 #include "io_test_support.hpp"
+#include "pty_pair.hpp"
 
 namespace {
 
@@ -236,45 +231,6 @@ TEST(TextStreamSource, GarbageIsCountedNotCrashedOn) {
   EXPECT_GT(mixed.decoder.garbage_bytes, 0u);
 }
 
-/// A pty whose master side is the "device"; the slave is opened by SerialSource by path.
-struct MasterPty {
-  int master = -1;
-  QString slave_path;
-  bool open() {
-    int slave = -1;
-    char name[256] = {};
-    if (openpty(&master, &slave, name, nullptr, nullptr) != 0)
-      return false;
-    termios t{};
-    tcgetattr(slave, &t);
-    cfmakeraw(&t);
-    tcsetattr(slave, TCSANOW, &t);
-    ::close(slave);
-    fcntl(master, F_SETFL, fcntl(master, F_GETFL) | O_NONBLOCK);
-    slave_path = QString::fromLocal8Bit(name);
-    return true;
-  }
-  bool write(const std::string& b) const {
-    std::size_t done = 0;
-    QElapsedTimer t;
-    t.start();
-    while (done < b.size() && t.elapsed() < 3000) {
-      const ssize_t n = ::write(master, b.data() + done, b.size() - done);
-      if (n > 0)
-        done += static_cast<std::size_t>(n);
-      else if (n < 0 && errno != EAGAIN)
-        return false;
-      else
-        test::spinFor(1);
-    }
-    return done == b.size();
-  }
-  ~MasterPty() {
-    if (master >= 0)
-      ::close(master);
-  }
-};
-
 TEST(TextStreamSource, RawAndCsvTextOverARealPseudoTerminal) {
   coreApp();
   struct Case {
@@ -292,7 +248,7 @@ TEST(TextStreamSource, RawAndCsvTextOverARealPseudoTerminal) {
       {"csv, auto", wire::StreamFormat::Auto, wire::StreamFormat::Csv, csvText(300), 300},
   };
   for (const Case& c : cases) {
-    MasterPty pty;
+    test::Pty pty;
     ASSERT_TRUE(pty.open());
     SerialSettings settings;
     settings.port = pty.slave_path;
@@ -311,7 +267,7 @@ TEST(TextStreamSource, RawAndCsvTextOverARealPseudoTerminal) {
     std::uniform_int_distribution<std::size_t> len(1, 200);
     for (std::size_t at = 0; at < c.text.size();) {
       const std::size_t n = std::min(len(rng), c.text.size() - at);
-      ASSERT_TRUE(pty.write(c.text.substr(at, n))) << c.name;
+      ASSERT_TRUE(pty.write(QByteArray::fromStdString(c.text.substr(at, n)))) << c.name;
       at += n;
       if (at % 7 == 0)
         test::spinFor(1);
