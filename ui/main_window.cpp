@@ -20,6 +20,7 @@
 #include "ui/panels/status_panel.hpp"
 #include "ui/plot/time_series_plot.hpp"
 #include "ui/views/attitude_view.hpp"
+#include "ui/views/characterisation_view.hpp"
 #include "ui/views/gate_timeline_view.hpp"
 #include "ui/views/nav_kinematics_view.hpp"
 #include "ui/views/quaternion_dcm_view.hpp"
@@ -143,6 +144,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 MainWindow::~MainWindow() {
   if (wizard_)
     delete wizard_.data();
+  delete characterisation_.data();
 }
 
 QDockWidget* MainWindow::addView(const QString& title, const QString& object_name, QWidget* view,
@@ -224,6 +226,8 @@ void MainWindow::buildMenus() {
   QMenu* tools = menuBar()->addMenu(tr("&Tools"));
   tools->addAction(tr("Magnetometer &calibration wizard…"), this,
                    &MainWindow::openCalibrationWizard);
+  tools->addAction(tr("IMU c&haracterisation (Allan deviation)…"), this,
+                   &MainWindow::openCharacterisation);
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About SINS Studio"), this, &MainWindow::showAbout);
 }
@@ -278,6 +282,19 @@ void MainWindow::openCalibrationWizard() {
   wizard_->raise();
 }
 
+void MainWindow::openCharacterisation() {
+  if (!characterisation_) {
+    characterisation_ = new CharacterisationView(nullptr);  // its own window, like the wizard
+    emit characterisationOpened(characterisation_);
+  }
+  characterisation_->show();
+  characterisation_->raise();
+}
+
+CharacterisationView* MainWindow::characterisationView() const {
+  return characterisation_.data();
+}
+
 void MainWindow::resetLayout() {
   restoreState(default_state_, kLayoutVersion);
 }
@@ -296,6 +313,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   settings.setValue(kStateKey, saveState(kLayoutVersion));
   if (wizard_)
     wizard_->close();
+  if (characterisation_)
+    characterisation_->close();
   QMainWindow::closeEvent(event);
 }
 

@@ -21,6 +21,7 @@ namespace sins::ui {
 
 class AttitudeView;
 class CalibrationWizard;
+class CharacterisationView;
 class ConnectionBar;
 class GateTimelineView;
 class LiveView;
@@ -46,6 +47,7 @@ class MainWindow : public QMainWindow {
   GateTimelineView* gateView() const { return gate_view_; }
   QList<QDockWidget*> docks() const { return docks_; }
   CalibrationWizard* calibrationWizard() const;
+  CharacterisationView* characterisationView() const;
   QComboBox* timeWindowCombo() const { return time_window_; }
   QCheckBox* pauseBox() const { return pause_; }
   long long framesReceived() const { return frames_received_; }
@@ -58,6 +60,8 @@ class MainWindow : public QMainWindow {
   void setScenarios(const QStringList& names);
   /// Opens (or raises) the calibration wizard; the worker connects to calibrationWizard().
   void openCalibrationWizard();
+  /// Opens (or raises) the IMU characterisation window; the worker connects to it.
+  void openCharacterisation();
   void showAbout();
   /// Back to the default dock layout (the View menu's "Reset layout").
   void resetLayout();
@@ -70,6 +74,7 @@ class MainWindow : public QMainWindow {
   void reinitialiseRequested();
   void resetTrackRequested();
   void calibrationWizardOpened(sins::ui::CalibrationWizard* wizard);
+  void characterisationOpened(sins::ui::CharacterisationView* view);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -95,6 +100,7 @@ class MainWindow : public QMainWindow {
   QComboBox* time_window_ = nullptr;
   QCheckBox* pause_ = nullptr;
   QPointer<CalibrationWizard> wizard_;
+  QPointer<CharacterisationView> characterisation_;
   QByteArray default_state_;
   QTimer rate_timer_;
   QTimer frame_timer_;  ///< the one redraw clock of every view (~30 Hz)

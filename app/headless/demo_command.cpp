@@ -135,16 +135,24 @@ int runDemo(const QStringList& args) {
   const QCommandLineOption frame(QStringLiteral("frame"),
                                  QStringLiteral("enu (default), ned or initial."),
                                  QStringLiteral("FRAME"), QStringLiteral("enu"));
-  parser.addOptions({out_dir, seed, mode, frame});
+  const QCommandLineOption tuning(
+      QStringLiteral("tuning"),
+      QStringLiteral("IMU noise tuning file (from characterize --tuning), as in fuse."),
+      QStringLiteral("FILE"));
+  parser.addOptions({out_dir, seed, mode, frame, tuning});
   if (const auto code =
           parseCommandLine(parser, args, kCommand,
                            QStringLiteral("[--out-dir DIR] [--seed N] [--mode seed|mekf] "
-                                          "[--frame initial|enu|ned]")))
+                                          "[--frame initial|enu|ned] [--tuning FILE]")))
     return *code;
   std::string error;
   pipeline::PipelineParams params;
   if (!parseAhrsMode(parser.value(mode), &params.ahrs.mode, &error) ||
       !parseNavFrame(parser.value(frame), &params.ahrs.frame, &error))
+    return fail(kCommand, error);
+  std::vector<analysis::AppliedSetting> tuning_applied;
+  if (parser.isSet(tuning) &&
+      !loadTuning(parser.value(tuning), &params.ahrs, &tuning_applied, &error))
     return fail(kCommand, error);
   bool ok_number = false;
   const std::uint64_t sim_seed = parser.value(seed).toULongLong(&ok_number);
@@ -229,7 +237,12 @@ int runDemo(const QStringList& args) {
   c[QStringLiteral("hard_iron_error_uT")] = b_err.norm();
   c[QStringLiteral("file")] = cal_files.json;
   summary[QStringLiteral("calibration")] = c;
-  summary[QStringLiteral("settings")] = pipelineSettingsJson(params, "lab floor");
+  QJsonObject settings = pipelineSettingsJson(params, "lab floor");
+  if (parser.isSet(tuning)) {
+    settings[QStringLiteral("tuning_file")] = parser.value(tuning);
+    settings[QStringLiteral("tuning_applied")] = tuningAppliedJson(tuning_applied);
+  }
+  summary[QStringLiteral("settings")] = settings;
   summary[QStringLiteral("track")] = stats.toJson();
   summary[QStringLiteral("pipeline")] = pipelineCountersJson(fusion);
   summary[QStringLiteral("errors_vs_truth")] = errorsJson(e);

@@ -69,6 +69,11 @@ int runFuse(const QStringList& args) {
       QStringLiteral("Dead-reckoning profile: built-in name (lab_floor, carpet, cart,\n"
                      "foot-mounted) or a profile file. Default: lab_floor."),
       QStringLiteral("NAME|FILE"), QStringLiteral("lab floor"));
+  const QCommandLineOption tuning(
+      QStringLiteral("tuning"),
+      QStringLiteral("IMU noise tuning file (from characterize --tuning): sets the AHRS gyro\n"
+                     "noise, bias walk and R0 = Q0 floors (docs/characterisation.md)."),
+      QStringLiteral("FILE"));
   const QCommandLineOption declination(
       QStringLiteral("declination"),
       QStringLiteral("Magnetic declination, degrees east (default 0: magnetic north)."),
@@ -99,13 +104,13 @@ int runFuse(const QStringList& args) {
                                     QStringLiteral("HZ"), QStringLiteral("100"));
   const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
                                  QStringLiteral("Print nothing on success."));
-  parser.addOptions({input, format, calibration, mode, frame, profile, declination, no_gates,
+  parser.addOptions({input, format, calibration, mode, frame, profile, tuning, declination, no_gates,
                      no_mag, out, summary, time_unit, gyro_unit, acc_unit, mag_unit, raw_rate,
                      quiet});
   if (const auto code = parseCommandLine(
           parser, args, kCommand,
           QStringLiteral("--input FILE [--calibration cal.json] [--mode seed|mekf] "
-                         "[--frame initial|enu|ned] [--profile NAME|FILE] [--no-gates] "
+                         "[--frame initial|enu|ned] [--profile NAME|FILE] [--tuning FILE] [--no-gates] "
                          "[--out track.csv] [--summary summary.json]")))
     return *code;
   if (!parser.isSet(input))
@@ -140,6 +145,11 @@ int runFuse(const QStringList& args) {
   if (!prof.ok)
     return fail(kCommand, prof.error);
   params.dr = prof.profile.params;
+  std::vector<analysis::AppliedSetting> tuning_applied;
+  if (parser.isSet(tuning)) {
+    if (!loadTuning(parser.value(tuning), &params.ahrs, &tuning_applied, &error))
+      return fail(kCommand, error);
+  }
   bool cal_accepted = true;
   if (parser.isSet(calibration)) {
     calib::MagCalibration cal;
@@ -194,6 +204,10 @@ int runFuse(const QStringList& args) {
     if (parser.isSet(calibration)) {
       settings[QStringLiteral("calibration_file")] = parser.value(calibration);
       settings[QStringLiteral("calibration_accepted")] = cal_accepted;
+    }
+    if (parser.isSet(tuning)) {
+      settings[QStringLiteral("tuning_file")] = parser.value(tuning);
+      settings[QStringLiteral("tuning_applied")] = tuningAppliedJson(tuning_applied);
     }
     s[QStringLiteral("settings")] = settings;
     s[QStringLiteral("track")] = stats.toJson();

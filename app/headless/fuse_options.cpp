@@ -1,6 +1,7 @@
 #include "app/headless/fuse_options.hpp"
 
 #include <QFileInfo>
+#include <QJsonObject>
 
 #include <algorithm>
 #include <vector>
@@ -81,6 +82,27 @@ bool loadCalibration(const QString& path, calib::MagCalibration* calibration, bo
   *calibration = r.record.calibration;
   *accepted = r.record.accepted;
   return true;
+}
+
+bool loadTuning(const QString& path, ahrs::AhrsParams* ahrs,
+                std::vector<analysis::AppliedSetting>* applied, std::string* error) {
+  const analysis::NoiseTuningParse t = analysis::loadNoiseTuning(path.toStdString());
+  if (!t.ok) {
+    *error = "tuning file " + t.error;
+    return false;
+  }
+  *applied = analysis::applyNoiseTuning(t.tuning, *ahrs);
+  return true;
+}
+
+QJsonArray tuningAppliedJson(const std::vector<analysis::AppliedSetting>& applied) {
+  QJsonArray a;
+  for (const analysis::AppliedSetting& x : applied)
+    a.append(QJsonObject{{QStringLiteral("name"), QString::fromStdString(x.name)},
+                         {QStringLiteral("unit"), QString::fromStdString(x.unit)},
+                         {QStringLiteral("default"), x.before},
+                         {QStringLiteral("tuned"), x.after}});
+  return a;
 }
 
 }  // namespace sins::headless

@@ -1,8 +1,12 @@
 #pragma once
 // Options shared by `fuse` and `demo`: AHRS mode and frame, DR profile, gates, calibration.
+#include <QJsonArray>
 #include <QString>
 
 #include <string>
+#include <vector>
+
+#include "core/analysis/ahrs_tuning.hpp"
 
 #include "core/dr/profile.hpp"
 #include "core/pipeline/fusion_pipeline.hpp"
@@ -20,5 +24,13 @@ dr::ProfileResult loadProfile(const QString& name_or_file);
 /// Reads a calibration JSON file (validated). False with *error naming the file.
 bool loadCalibration(const QString& path, calib::MagCalibration* calibration, bool* accepted,
                      std::string* error);
+
+/// Reads a noise tuning file (characterize --tuning) and applies it to *ahrs (see
+/// core/analysis/ahrs_tuning.hpp for the fields). False with *error naming the file and line.
+bool loadTuning(const QString& path, ahrs::AhrsParams* ahrs,
+                std::vector<analysis::AppliedSetting>* applied, std::string* error);
+
+/// [{name, unit, default, tuned}, ...] for the summary JSON.
+QJsonArray tuningAppliedJson(const std::vector<analysis::AppliedSetting>& applied);
 
 }  // namespace sins::headless

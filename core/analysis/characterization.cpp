@@ -139,11 +139,17 @@ std::vector<DatasheetRow> datasheetTable(const Characterization& c) {
   rows.push_back(makeRow(c, 0, "gyro in-run bias stability (Allan floor)", "deg/h",
                          D::kGyroBiasStability_deg_h, biasOf,
                          [](double b) { return toDegPerHour(b * kBiasInstabilityFactor); }));
+  // The IEEE Std 952 coefficient B = floor / 0.664, against the datasheet floor / 0.664.
+  rows.push_back(makeRow(c, 0, "gyro bias instability B (IEEE 952: floor / 0.664)", "deg/h",
+                         D::kGyroBiasStability_deg_h / kBiasInstabilityFactor, biasOf,
+                         toDegPerHour));
   rows.push_back(makeRow(c, 3, "accel velocity random walk", "m/s/sqrt(h)", D::kAccVrw_m_s_sqrt_h,
                          whiteOf, toMetresPerSecondPerSqrtHour));
   rows.push_back(makeRow(c, 3, "accel in-run bias stability (Allan floor)", "ug",
                          D::kAccBiasStability_ug, biasOf,
                          [](double b) { return toMicroG(b * kBiasInstabilityFactor); }));
+  rows.push_back(makeRow(c, 3, "accel bias instability B (IEEE 952: floor / 0.664)", "ug",
+                         D::kAccBiasStability_ug / kBiasInstabilityFactor, biasOf, toMicroG));
   return rows;
 }
 

@@ -38,6 +38,18 @@ struct AxisCharacterization {
 };
 
 /// One row of "this unit vs datasheet", in display units.
+/// Row indices of Characterization::datasheet.
+enum DatasheetRowIndex : int {
+  kRowGyroArw = 0,
+  kRowGyroNoiseDensity = 1,
+  kRowGyroBiasFloor = 2,  ///< Allan minimum, vs the datasheet's in-run bias stability
+  kRowGyroBiasIeee = 3,   ///< B = minimum / 0.664, vs datasheet / 0.664
+  kRowAccVrw = 4,
+  kRowAccBiasFloor = 5,
+  kRowAccBiasIeee = 6,
+  kDatasheetRowCount = 7,
+};
+
 struct DatasheetRow {
   std::string quantity;        ///< e.g. "gyro angle random walk"
   std::string unit;            ///< e.g. "deg/sqrt(h)"

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <vector>
+#include <utility>
 
 #include "core/analysis/characterization.hpp"
 #include "tests/core/analysis_noise_gen.hpp"
@@ -76,16 +77,49 @@ TEST(AnalysisReadback, StaticCaptureGivesBackConfiguredNoise) {
   EXPECT_NEAR(c.tuning.acc_vrw_m_s_sqrt_s / kAcc.white, 1.0, 0.10);
   EXPECT_NEAR(c.tuning.gyro_bias_instability_rad_s / kGyro.bias_instability, 1.0, 0.25);
   EXPECT_NEAR(c.tuning.acc_bias_instability_m_s2 / kAcc.bias_instability, 1.0, 0.25);
-  ASSERT_EQ(c.datasheet.size(), 5u);
-  EXPECT_NEAR(c.datasheet[0].measured, 0.34, 0.034);                           // ARW, deg/sqrt(h)
-  EXPECT_NEAR(c.datasheet[1].measured, 0.34 / 60.0 * std::sqrt(2.0), 0.0008);  // deg/s/sqrt(Hz)
-  EXPECT_NEAR(c.datasheet[2].measured, 0.664 * 8.0, 0.664 * 2.0);              // Allan floor, deg/h
-  EXPECT_NEAR(c.datasheet[3].measured, 0.037, 0.0037);                         // m/s/sqrt(h)
-  EXPECT_NEAR(c.datasheet[4].measured, 0.664 * 13.0, 0.664 * 3.25);            // Allan floor, ug
+  ASSERT_EQ(c.datasheet.size(), std::size_t(kDatasheetRowCount));
+  EXPECT_NEAR(c.datasheet[kRowGyroArw].measured, 0.34, 0.034);  // ARW, deg/sqrt(h)
+  EXPECT_NEAR(c.datasheet[kRowGyroNoiseDensity].measured, 0.34 / 60.0 * std::sqrt(2.0), 0.0008);
+  EXPECT_NEAR(c.datasheet[kRowGyroBiasFloor].measured, 0.664 * 8.0, 0.664 * 2.0);  // deg/h
+  EXPECT_NEAR(c.datasheet[kRowGyroBiasIeee].measured, 8.0, 2.0);                   // B, deg/h
+  EXPECT_NEAR(c.datasheet[kRowAccVrw].measured, 0.037, 0.0037);                   // m/s/sqrt(h)
+  EXPECT_NEAR(c.datasheet[kRowAccBiasFloor].measured, 0.664 * 13.0, 0.664 * 3.25);  // ug
+  EXPECT_NEAR(c.datasheet[kRowAccBiasIeee].measured, 13.0, 3.25);                   // B, ug
   for (const DatasheetRow& row : c.datasheet)
     std::printf("[datasheet] %-28s %10.4g %-15s datasheet %8.4g  ratio %.3f  %s\n",
                 row.quantity.c_str(), row.measured, row.unit.c_str(), row.datasheet, row.ratio,
                 row.note.c_str());
+}
+
+// Both bias conventions: B is the Allan minimum (the curve point at B's tau) / 0.664, per axis and
+// in the table, where the IEEE row's datasheet value is the datasheet floor / 0.664.
+TEST(AnalysisReadback, BiasInstabilityIsTheAllanMinimumOver0664) {
+  const Characterization c = characterize(staticCapture(50.0, 1800.0));
+  ASSERT_TRUE(c.ok) << c.error;
+  for (const AxisCharacterization& a : c.axes) {
+    const NoiseCoefficient& b = a.noise.bias_instability;
+    ASSERT_TRUE(b.valid) << a.name;
+    const AllanPoint* at_tau = nullptr;
+    for (const AllanPoint& p : a.allan.points)
+      if (p.tau_s == b.tau_s)
+        at_tau = &p;
+    ASSERT_NE(at_tau, nullptr) << a.name;
+    EXPECT_DOUBLE_EQ(b.value, at_tau->adev / 0.664) << a.name;
+    // It is the minimum of the falling part: every shorter tau lies above it.
+    for (const AllanPoint& p : a.allan.points)
+      if (p.tau_s < b.tau_s)
+        EXPECT_GT(p.adev, at_tau->adev) << a.name << " tau " << p.tau_s;
+  }
+  for (const auto& [floor_row, ieee_row] : {std::pair{kRowGyroBiasFloor, kRowGyroBiasIeee},
+                                           std::pair{kRowAccBiasFloor, kRowAccBiasIeee}}) {
+    const DatasheetRow& f = c.datasheet[std::size_t(floor_row)];
+    const DatasheetRow& i = c.datasheet[std::size_t(ieee_row)];
+    EXPECT_NEAR(i.measured, f.measured / 0.664, 1e-12 * f.measured);
+    EXPECT_NEAR(i.datasheet, f.datasheet / 0.664, 1e-12 * f.datasheet);
+    EXPECT_NEAR(i.ratio, f.ratio, 1e-12);
+  }
+  EXPECT_NEAR(c.datasheet[kRowGyroBiasIeee].datasheet, 8.0 / 0.664, 1e-12);
+  EXPECT_NEAR(c.datasheet[kRowAccBiasIeee].datasheet, 13.0 / 0.664, 1e-12);
 }
 
 TEST(AnalysisReadback, ShortRecordHasNoRateRandomWalk) {

@@ -59,8 +59,8 @@ TEST(AnalysisSimReadback, StaticScenarioGivesBackConfiguredNoise) {
     EXPECT_NEAR(floor_ratio, 1.0, 0.25) << a.name;
   }
   // The datasheet table compares the same Allan floor.
-  EXPECT_NEAR(c.datasheet[2].measured / gyro_floor, 1.0, 0.25);
-  EXPECT_NEAR(c.datasheet[4].measured / acc_floor, 1.0, 0.25);
+  EXPECT_NEAR(c.datasheet[kRowGyroBiasFloor].measured / gyro_floor, 1.0, 0.25);
+  EXPECT_NEAR(c.datasheet[kRowAccBiasFloor].measured / acc_floor, 1.0, 0.25);
 }
 
 }  // namespace

@@ -524,7 +524,7 @@ void CalibrationSession::requestUpload() {
 
 void CalibrationSession::onUploadResult(const io::CalibrationUploadResult& result) {
   if (!result.ok) {
-    emit exportResult(false, tr("Upload failed: %1").arg(result.error));
+    emit exportResult(false, tr("Upload failed: %1.").arg(result.error));
     return;
   }
   const QString diff =
@@ -534,8 +534,11 @@ void CalibrationSession::onUploadResult(const io::CalibrationUploadResult& resul
     emit exportResult(false, tr("Upload read-back differs: %1").arg(diff));
     return;
   }
-  emit exportResult(true, tr("Uploaded; the device read the same calibration back (%1 attempt(s)).")
-                              .arg(result.upload_attempts));
+  emit exportResult(true, tr("Uploaded to the device. Read-back check passed: the device returned "
+                             "the same calibration bit for bit (hard iron and soft iron, 12 "
+                             "floats; %1 upload attempt(s), %2 read attempt(s)).")
+                              .arg(result.upload_attempts)
+                              .arg(result.read_attempts));
 }
 
 void CalibrationSession::requestApply() {

@@ -44,8 +44,10 @@ ExportPage::ExportPage(QWidget* parent) : QWizardPage(parent) {
     grid->addWidget(button, row++, 0);
   }
   auto* upload = new QPushButton(tr("Upload to the device (with read-back check)"), this);
+  upload->setObjectName(QStringLiteral("uploadCalibration"));
   connect(upload, &QPushButton::clicked, this, &ExportPage::uploadRequested);
   auto* apply = new QPushButton(tr("Apply to the live fusion"), this);
+  apply->setObjectName(QStringLiteral("applyCalibration"));
   connect(apply, &QPushButton::clicked, this, &ExportPage::applyRequested);
   grid->addWidget(upload, 0, 1);
   grid->addWidget(apply, 1, 1);

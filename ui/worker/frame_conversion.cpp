@@ -50,6 +50,10 @@ pipeline::PipelineParams toPipelineParams(const FusionSettings& s,
 
 AppliedParams summarise(const pipeline::PipelineParams& p, const pipeline::PipelineCounters& c) {
   AppliedParams a;
+  a.mag_calibration_set = p.mag_calibration.has_value();
+  if (p.mag_calibration)
+    for (int k = 0; k < 3; ++k)
+      a.mag_hard_iron_uT[std::size_t(k)] = p.mag_calibration->hard_iron_uT[k];
   a.ahrs_mode =
       p.ahrs.mode == ahrs::AhrsMode::kSeed ? QStringLiteral("seed") : QStringLiteral("mekf");
   switch (p.ahrs.frame) {

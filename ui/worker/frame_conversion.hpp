@@ -5,6 +5,8 @@
 #include <QMetaType>
 #include <QString>
 
+#include <array>
+
 #include "core/pipeline/fusion_pipeline.hpp"
 #include "ui/model/fusion_frame.hpp"
 #include "ui/model/fusion_settings.hpp"
@@ -31,6 +33,9 @@ struct AppliedParams {
   int detector_type = 0;  ///< dr::DetectorType as int
   bool baseline_cancellation = true;
   quint64 reinitialisations = 0;  ///< pipeline counter after applying
+  /// The magnetometer calibration the pipeline applies (hard iron, uT), if any.
+  bool mag_calibration_set = false;
+  std::array<double, 3> mag_hard_iron_uT{};
 };
 
 AppliedParams summarise(const pipeline::PipelineParams& params,

@@ -209,6 +209,35 @@ void FusionWorker::applyMagCalibration(const calib::MagCalibration& calibration)
   emit settingsApplied(summarise(pipeline_->params(), pipeline_->counters()));
 }
 
+void FusionWorker::uploadCalibration(const sins_wire_calibration_t& calibration) {
+  io::CalibrationUploadResult refused;
+  if (!source_)
+    refused.error = tr("no device connected: connect the device first");
+  else if (uploader_)
+    refused.error = tr("an upload is already running");
+  if (!refused.error.isEmpty()) {
+    emit calibrationUploadFinished(refused);
+    return;
+  }
+  // Parented to the worker, not the source: if the source goes away mid-upload, the uploader
+  // still times out and reports.
+  uploader_ = new io::CalibrationUploader(source_.data(), {}, this);
+  auto reported = std::make_shared<bool>(false);
+  connect(uploader_.data(), &io::CalibrationUploader::finished, this,
+          [this, reported](const io::CalibrationUploadResult& result) {
+            *reported = true;
+            if (uploader_)
+              uploader_->deleteLater();
+            emit calibrationUploadFinished(result);
+          });
+  // A send that fails at once reports through finished() before upload() returns.
+  if (!uploader_->upload(calibration) && !*reported) {
+    uploader_->deleteLater();
+    refused.error = tr("the device cannot take commands");
+    emit calibrationUploadFinished(refused);
+  }
+}
+
 void FusionWorker::onSamples(const io::SampleBatch& batch) {
   decoder_ = batch.decoder;
   if (isSignalConnected(QMetaMethod::fromSignal(&FusionWorker::sensorBatch)) &&

@@ -18,6 +18,7 @@
 #include <memory>
 
 #include "core/pipeline/fusion_pipeline.hpp"
+#include "io/device/calibration_upload.hpp"
 #include "io/source/data_source.hpp"
 #include "ui/model/fusion_frame.hpp"
 #include "ui/model/fusion_settings.hpp"
@@ -51,6 +52,11 @@ class FusionWorker : public QObject {
   /// the next magnetometer sample. Not a slot (the type's metatype belongs to ui/calib): call it
   /// only in the worker's thread, from a queued functor with the worker as context.
   void applyMagCalibration(const sins::calib::MagCalibration& calibration);
+  /// Uploads a calibration to the connected device with the ACK/retry/read-back protocol of
+  /// io::CalibrationUploader; calibrationUploadFinished reports the outcome (also when no device
+  /// is connected, or an upload is already running). Call it in the worker's thread only, like
+  /// applyMagCalibration.
+  void uploadCalibration(const sins_wire_calibration_t& calibration);
 
  public slots:
   void connectSource(const sins::ui::ConnectionRequest& request);
@@ -70,6 +76,7 @@ class FusionWorker : public QObject {
   void linkStatus(const sins::ui::LinkStatus& status);
   void connectionState(sins::ui::ConnectionState state, const QString& detail);
   void settingsApplied(const sins::ui::AppliedParams& applied);
+  void calibrationUploadFinished(const sins::io::CalibrationUploadResult& result);
 
  private:
   void ensureTimers();
@@ -85,6 +92,7 @@ class FusionWorker : public QObject {
   std::unique_ptr<pipeline::FusionPipeline> pipeline_;
   QPointer<io::DataSource> source_;
   QPointer<io::Recorder> recorder_;
+  QPointer<io::CalibrationUploader> uploader_;  ///< the running upload, if any
   QTimer* flush_timer_ = nullptr;
   QTimer* status_timer_ = nullptr;
   FusionBatch pending_;

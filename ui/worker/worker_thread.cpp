@@ -3,6 +3,7 @@
 #include "ui/calib/calibration_session.hpp"
 #include "ui/calib/calibration_wizard.hpp"
 #include "ui/main_window.hpp"
+#include "ui/views/characterisation_view.hpp"
 
 namespace sins::ui {
 
@@ -16,6 +17,7 @@ void registerWorkerMetaTypes() {
   qRegisterMetaType<AppliedParams>("sins::ui::AppliedParams");
   qRegisterMetaType<pipeline::FusionSample>("sins::pipeline::FusionSample");
   qRegisterMetaType<calib::MagCalibration>("sins::calib::MagCalibration");
+  qRegisterMetaType<io::CalibrationUploadResult>("sins::io::CalibrationUploadResult");
 }
 
 WorkerThread::WorkerThread(WorkerOptions options, QObject* parent) : QObject(parent) {
@@ -49,8 +51,13 @@ void WorkerThread::attach(MainWindow* window) {
   connect(worker_, &FusionWorker::linkStatus, window, &MainWindow::onLinkStatus, kQueued);
   connect(worker_, &FusionWorker::connectionState, window, &MainWindow::onConnectionState, kQueued);
   // The calibration wizard's controller lives on the GUI thread with the wizard; it gets the raw
-  // sample batches and hands a finished calibration back to the live fusion. (Device upload,
-  // CalibrationSession::uploadCalibrationRequested, is not wired to the worker yet.)
+  // sample batches, hands a finished calibration back to the live fusion and asks the worker to
+  // upload it to the device; the worker answers with the uploader's result (all queued, values).
+  // The characterisation view captures the raw IMU samples (its analysis has its own thread).
+  connect(window, &MainWindow::characterisationOpened, this, [this](CharacterisationView* view) {
+    connect(worker_, &FusionWorker::sensorBatch, view, &CharacterisationView::onSamples,
+            Qt::QueuedConnection);
+  });
   connect(window, &MainWindow::calibrationWizardOpened, this, [this](CalibrationWizard* wizard) {
     auto* session = new CalibrationSession(wizard);
     session->connectToWizard(wizard);
@@ -61,6 +68,14 @@ void WorkerThread::attach(MainWindow* window) {
         session, &CalibrationSession::applyCalibrationRequested, worker,
         [worker](const calib::MagCalibration& c) { worker->applyMagCalibration(c); },
         Qt::QueuedConnection);
+    connect(
+        session, &CalibrationSession::uploadCalibrationRequested, worker,
+        [worker](const calib::MagCalibration& c) {
+          worker->uploadCalibration(toWireCalibration(c));
+        },
+        Qt::QueuedConnection);
+    connect(worker, &FusionWorker::calibrationUploadFinished, session,
+            &CalibrationSession::onUploadResult, Qt::QueuedConnection);
   });
 }
 
