@@ -44,7 +44,7 @@ bool saveAtomically(const QString& path, const QByteArray& bytes, QString& error
 void printTable(const Characterization& c) {
   QTextStream out(stdout);
   out << QStringLiteral("%1 %2 %3 %4\n")
-             .arg(QStringLiteral("this unit vs ADIS16470 datasheet"), -52)
+             .arg(QStringLiteral("this unit vs ADIS16470 datasheet"), -60)
              .arg(QStringLiteral("measured"), 11)
              .arg(QStringLiteral("datasheet"), 10)
              .arg(QStringLiteral("ratio"), 7);
@@ -52,7 +52,7 @@ void printTable(const Characterization& c) {
     const QString name =
         QString::fromStdString(r.quantity) + " (" + QString::fromStdString(r.unit) + ")";
     out << QStringLiteral("%1 %2 %3 %4  %5\n")
-               .arg(name, -52)
+               .arg(name, -60)
                .arg(std::isfinite(r.measured) ? QString::number(r.measured, 'g', 4)
                                               : QStringLiteral("n/a"),
                     11)
@@ -131,7 +131,11 @@ int runCharacterize(const QStringList& args) {
     return fail(QString::fromStdString(c.error));
 
   QString error;
-  const QByteArray json = QJsonDocument(io::characterizationJson(c, {input, static_cast<qint64>(csv.samples.size()), static_cast<qint64>(csv.bad_rows), static_cast<qint64>(csv.first_bad_line)})).toJson(QJsonDocument::Indented);
+  const QByteArray json =
+      QJsonDocument(io::characterizationJson(c, {input, static_cast<qint64>(csv.samples.size()),
+                                                 static_cast<qint64>(csv.bad_rows),
+                                                 static_cast<qint64>(csv.first_bad_line)}))
+          .toJson(QJsonDocument::Indented);
   if (!saveAtomically(parser.value(out_option), json, error))
     return fail(error);
   if (parser.isSet(plot_option) &&

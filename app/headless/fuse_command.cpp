@@ -104,14 +104,15 @@ int runFuse(const QStringList& args) {
                                     QStringLiteral("HZ"), QStringLiteral("100"));
   const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
                                  QStringLiteral("Print nothing on success."));
-  parser.addOptions({input, format, calibration, mode, frame, profile, tuning, declination, no_gates,
-                     no_mag, out, summary, time_unit, gyro_unit, acc_unit, mag_unit, raw_rate,
-                     quiet});
+  parser.addOptions({input, format, calibration, mode, frame, profile, tuning, declination,
+                     no_gates, no_mag, out, summary, time_unit, gyro_unit, acc_unit, mag_unit,
+                     raw_rate, quiet});
   if (const auto code = parseCommandLine(
           parser, args, kCommand,
-          QStringLiteral("--input FILE [--calibration cal.json] [--mode seed|mekf] "
-                         "[--frame initial|enu|ned] [--profile NAME|FILE] [--tuning FILE] [--no-gates] "
-                         "[--out track.csv] [--summary summary.json]")))
+          QStringLiteral(
+              "--input FILE [--calibration cal.json] [--mode seed|mekf] "
+              "[--frame initial|enu|ned] [--profile NAME|FILE] [--tuning FILE] [--no-gates] "
+              "[--out track.csv] [--summary summary.json]")))
     return *code;
   if (!parser.isSet(input))
     return fail(kCommand, QStringLiteral("--input is required (see --help)"));

@@ -12,8 +12,6 @@ namespace {
 constexpr std::array<const char*, 10> kColumns = {"t",  "gx", "gy", "gz", "ax",
                                                   "ay", "az", "mx", "my", "mz"};
 
-
-
 // Parses one field; empty means "absent" (allowed only for the magnetometer columns).
 bool parseField(std::string_view field, double& value) {
   while (!field.empty() && (field.front() == ' ' || field.front() == '\t'))

@@ -5,8 +5,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <vector>
 #include <utility>
+#include <vector>
 
 #include "core/analysis/characterization.hpp"
 #include "tests/core/analysis_noise_gen.hpp"
@@ -80,9 +80,9 @@ TEST(AnalysisReadback, StaticCaptureGivesBackConfiguredNoise) {
   ASSERT_EQ(c.datasheet.size(), std::size_t(kDatasheetRowCount));
   EXPECT_NEAR(c.datasheet[kRowGyroArw].measured, 0.34, 0.034);  // ARW, deg/sqrt(h)
   EXPECT_NEAR(c.datasheet[kRowGyroNoiseDensity].measured, 0.34 / 60.0 * std::sqrt(2.0), 0.0008);
-  EXPECT_NEAR(c.datasheet[kRowGyroBiasFloor].measured, 0.664 * 8.0, 0.664 * 2.0);  // deg/h
-  EXPECT_NEAR(c.datasheet[kRowGyroBiasIeee].measured, 8.0, 2.0);                   // B, deg/h
-  EXPECT_NEAR(c.datasheet[kRowAccVrw].measured, 0.037, 0.0037);                   // m/s/sqrt(h)
+  EXPECT_NEAR(c.datasheet[kRowGyroBiasFloor].measured, 0.664 * 8.0, 0.664 * 2.0);   // deg/h
+  EXPECT_NEAR(c.datasheet[kRowGyroBiasIeee].measured, 8.0, 2.0);                    // B, deg/h
+  EXPECT_NEAR(c.datasheet[kRowAccVrw].measured, 0.037, 0.0037);                     // m/s/sqrt(h)
   EXPECT_NEAR(c.datasheet[kRowAccBiasFloor].measured, 0.664 * 13.0, 0.664 * 3.25);  // ug
   EXPECT_NEAR(c.datasheet[kRowAccBiasIeee].measured, 13.0, 3.25);                   // B, ug
   for (const DatasheetRow& row : c.datasheet)
@@ -106,12 +106,14 @@ TEST(AnalysisReadback, BiasInstabilityIsTheAllanMinimumOver0664) {
     ASSERT_NE(at_tau, nullptr) << a.name;
     EXPECT_DOUBLE_EQ(b.value, at_tau->adev / 0.664) << a.name;
     // It is the minimum of the falling part: every shorter tau lies above it.
-    for (const AllanPoint& p : a.allan.points)
-      if (p.tau_s < b.tau_s)
+    for (const AllanPoint& p : a.allan.points) {
+      if (p.tau_s < b.tau_s) {
         EXPECT_GT(p.adev, at_tau->adev) << a.name << " tau " << p.tau_s;
+      }
+    }
   }
   for (const auto& [floor_row, ieee_row] : {std::pair{kRowGyroBiasFloor, kRowGyroBiasIeee},
-                                           std::pair{kRowAccBiasFloor, kRowAccBiasIeee}}) {
+                                            std::pair{kRowAccBiasFloor, kRowAccBiasIeee}}) {
     const DatasheetRow& f = c.datasheet[std::size_t(floor_row)];
     const DatasheetRow& i = c.datasheet[std::size_t(ieee_row)];
     EXPECT_NEAR(i.measured, f.measured / 0.664, 1e-12 * f.measured);

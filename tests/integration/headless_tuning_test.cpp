@@ -43,9 +43,12 @@ double attitudeRmsDeg(const Csv& track, const Csv& truth) {
   return n > 1000 ? std::sqrt(sum_sq / double(n)) * 180.0 / M_PI : NAN;
 }
 
-/// Tuned may exceed default by at most this fraction (see docs/characterisation.md: the
-/// seed-to-seed spread of the default's own error is several times larger).
-constexpr double kMargin = 0.05;
+/// Tuned may exceed default by at most 2 %: on the simulated ADIS16470 the two agree to 4 digits
+/// (the tuning only raises the MEKF noises, which it does not need to, and the seed's own 2 s
+/// alignment RMS is above the tuning's floors), while the mappings rejected in
+/// core/analysis/ahrs_tuning.hpp (lowering the MEKF noises to the measured ones) were 26-150 %
+/// worse on chair-circle, and the seed-to-seed spread of the default itself is ~30 %.
+constexpr double kMargin = 0.02;
 
 TEST(HeadlessTuning, DerivedTuningIsNoWorseThanDefaults) {
   QTemporaryDir dir;
@@ -75,27 +78,29 @@ TEST(HeadlessTuning, DerivedTuningIsNoWorseThanDefaults) {
     for (int seed = 1; seed <= 3; ++seed) {
       const QString in = dir.filePath(QStringLiteral("%1_%2.csv").arg(scenario).arg(seed));
       const QString truth = dir.filePath(QStringLiteral("%1_%2_truth.csv").arg(scenario).arg(seed));
-      QStringList sim = {"--scenario", scenario, "--seed", QString::number(seed), "--out", in,
-                         "--truth", truth};
+      QStringList sim = {"--scenario", scenario, "--seed",  QString::number(seed),
+                         "--out",      in,       "--truth", truth};
       if (QLatin1String(scenario) == QLatin1String("static"))
-        sim << "--duration" << "120";
+        sim << "--duration"
+            << "120";
       ASSERT_EQ(runSim(sim).exit_code, 0) << scenario;
       const Csv truth_csv = readCsv(truth.toStdString());
       for (const char* mode : modes) {
         double rms[2] = {0, 0};
         for (int tuned = 0; tuned < 2; ++tuned) {
           const QString track = dir.filePath("track.csv");
-          QStringList args = {"fuse", "--input", in, "--calibration", cal, "--mode", mode,
-                              "--out", track, "-q"};
+          QStringList args = {"fuse",   "--input", in,      "--calibration", cal,
+                              "--mode", mode,      "--out", track,           "-q"};
           if (tuned)
             args << "--tuning" << tuning;
           const RunResult f = runStudio(args);
           ASSERT_TRUE(f.exit_code == 0 || f.exit_code == 2) << f.err.toStdString();
           rms[tuned] = attitudeRmsDeg(readCsv(track.toStdString()), truth_csv);
         }
-        std::printf("[tuning] %-18s seed %d %-4s  attitude RMS default %.4f deg  tuned %.4f deg"
-                    "  (%+.1f %%)\n",
-                    scenario, seed, mode, rms[0], rms[1], 100.0 * (rms[1] / rms[0] - 1.0));
+        std::printf(
+            "[tuning] %-18s seed %d %-4s  attitude RMS default %.4f deg  tuned %.4f deg"
+            "  (%+.1f %%)\n",
+            scenario, seed, mode, rms[0], rms[1], 100.0 * (rms[1] / rms[0] - 1.0));
         ASSERT_TRUE(std::isfinite(rms[0]) && std::isfinite(rms[1])) << scenario << " " << mode;
         EXPECT_LE(rms[1], rms[0] * (1.0 + kMargin)) << scenario << " seed " << seed << " " << mode;
       }
@@ -109,17 +114,18 @@ TEST(HeadlessTuning, BadTuningFileIsRefusedWithItsLineAndNoOutput) {
   const QString in = dir.filePath("in.csv"), bad = dir.filePath("bad.tuning"),
                 track = dir.filePath("track.csv"), summary = dir.filePath("summary.json");
   ASSERT_EQ(runSim({"--scenario", "static", "--duration", "5", "--out", in}).exit_code, 0);
-  ASSERT_TRUE(writeText(bad, "format = sins-noise-tuning 1\nsample_rate_hz = 200\n"
-                             "gyro_arw_rad_sqrt_s = fast\n"));
-  const RunResult f = runStudio(
-      {"fuse", "--input", in, "--tuning", bad, "--out", track, "--summary", summary});
+  ASSERT_TRUE(writeText(bad,
+                        "format = sins-noise-tuning 1\nsample_rate_hz = 200\n"
+                        "gyro_arw_rad_sqrt_s = fast\n"));
+  const RunResult f =
+      runStudio({"fuse", "--input", in, "--tuning", bad, "--out", track, "--summary", summary});
   EXPECT_EQ(f.exit_code, 1);
   EXPECT_TRUE(f.err.contains("line 3")) << f.err.toStdString();
   EXPECT_TRUE(f.err.contains("gyro_arw_rad_sqrt_s")) << f.err.toStdString();
   EXPECT_FALSE(QFile::exists(track));
   EXPECT_FALSE(QFile::exists(summary));
-  const RunResult missing = runStudio(
-      {"fuse", "--input", in, "--tuning", dir.filePath("none.tuning"), "--out", track});
+  const RunResult missing =
+      runStudio({"fuse", "--input", in, "--tuning", dir.filePath("none.tuning"), "--out", track});
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_TRUE(missing.err.contains("none.tuning")) << missing.err.toStdString();
   EXPECT_FALSE(QFile::exists(track));

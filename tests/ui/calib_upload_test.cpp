@@ -67,7 +67,7 @@ class CalibUploadTest : public QObject {
          t += 1.0)
       feedSamples(*session, rec.imu, rec.mag, t, t + 1.0);
     QVERIFY(session->result().has_value());
-    QVERIFY(session->result()->accepted);
+    QVERIFY(session->result()->acceptance.accepted);
     wizard->next();  // results
     wizard->next();  // verify
     wizard->next();  // export

@@ -112,8 +112,7 @@ class CharacterisationViewTest : public QObject {
         QCOMPARE(table->item(r, 2 + k)->text(), formatted(axes[k]));
       std::printf("[charact] %-52s GUI %-9s headless %-9s datasheet %s\n",
                   qPrintable(table->item(r, 0)->text()), qPrintable(table->item(r, 5)->text()),
-                  qPrintable(formatted(row["measured"])),
-                  qPrintable(table->item(r, 6)->text()));
+                  qPrintable(formatted(row["measured"])), qPrintable(table->item(r, 6)->text()));
     }
     // Both bias conventions are in the table.
     QVERIFY(table->item(analysis::kRowGyroBiasFloor, 0)->text().contains("Allan floor"));

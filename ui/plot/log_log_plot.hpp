@@ -12,7 +12,7 @@ namespace sins::ui {
 struct LogLogCurve {
   QString name;
   QColor colour;
-  std::vector<double> x, y;          ///< positive values; others are skipped
+  std::vector<double> x, y;           ///< positive values; others are skipped
   std::vector<double> y_low, y_high;  ///< confidence band (empty: none)
   bool dashed = false;                ///< reference line (fitted slope), no legend entry
 };

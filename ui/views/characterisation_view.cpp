@@ -115,17 +115,18 @@ CharacterisationView::CharacterisationView(QWidget* parent) : QWidget(parent) {
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 1000);
   progress_->setValue(0);
-  status_ = new QLabel(tr("Keep the sensor still on a steady surface, then start the capture."),
-                       this);
+  status_ =
+      new QLabel(tr("Keep the sensor still on a steady surface, then start the capture."), this);
   status_->setWordWrap(true);
   warning_ = new QLabel(this);
   warning_->setWordWrap(true);
   warning_->setStyleSheet(QStringLiteral("color: #b35900;"));
 
-  table_ = new QTableWidget(0, 8, this);
+  table_ = new QTableWidget(0, 9, this);
   table_->setHorizontalHeaderLabels({tr("quantity"), tr("unit"), tr("x"), tr("y"), tr("z"),
-                                     tr("this unit"), tr("datasheet"), tr("ratio")});
-  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+                                     tr("this unit"), tr("datasheet"), tr("ratio"), tr("note")});
+  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
   table_->verticalHeader()->hide();
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   gyro_plot_ = new LogLogPlot(this);
@@ -237,16 +238,15 @@ void CharacterisationView::analyse(std::vector<ImuSample> samples, const QString
   setStatus(tr("Analysing %1 samples (%2)…").arg(samples_.size()).arg(description));
   cancel_ = std::make_shared<std::atomic<bool>>(false);
   // The thread works on its own copy and talks back only through the queued signals.
-  job_thread_ = QThread::create(
-      [this, data = samples_, cancel = cancel_]() {
-        analysis::CharacterizationOptions options;
-        options.allan.progress = [this, cancel](double f) {
-          emit analysisProgress(f);
-          return !cancel->load();
-        };
-        emit analysisDone(std::make_shared<const analysis::Characterization>(
-            analysis::characterize(data, options)));
-      });
+  job_thread_ = QThread::create([this, data = samples_, cancel = cancel_]() {
+    analysis::CharacterizationOptions options;
+    options.allan.progress = [this, cancel](double f) {
+      emit analysisProgress(f);
+      return !cancel->load();
+    };
+    emit analysisDone(
+        std::make_shared<const analysis::Characterization>(analysis::characterize(data, options)));
+  });
   connect(job_thread_, &QThread::finished, job_thread_, &QObject::deleteLater);
   job_thread_->start();
 }
@@ -283,15 +283,16 @@ void CharacterisationView::showResult(const analysis::Characterization& c) {
   table_->setRowCount(int(c.datasheet.size()));
   for (int r = 0; r < int(c.datasheet.size()); ++r) {
     const analysis::DatasheetRow& row = c.datasheet[std::size_t(r)];
-    const QStringList cells = {QString::fromStdString(row.quantity),
-                               QString::fromStdString(row.unit),
-                               number(row.axes[0]),
-                               number(row.axes[1]),
-                               number(row.axes[2]),
-                               number(row.measured),
-                               number(row.datasheet),
-                               std::isfinite(row.ratio) ? QString::number(row.ratio, 'f', 2)
-                                                        : QStringLiteral("n/a")};
+    const QStringList cells = {
+        QString::fromStdString(row.quantity),
+        QString::fromStdString(row.unit),
+        number(row.axes[0]),
+        number(row.axes[1]),
+        number(row.axes[2]),
+        number(row.measured),
+        number(row.datasheet),
+        std::isfinite(row.ratio) ? QString::number(row.ratio, 'f', 2) : QStringLiteral("n/a"),
+        QString::fromStdString(row.note)};
     for (int k = 0; k < cells.size(); ++k) {
       auto* item = new QTableWidgetItem(cells[k]);
       if (!row.note.empty())
@@ -332,16 +333,17 @@ bool CharacterisationView::exportTuning(const QString& path, QString* error) con
 
 void CharacterisationView::analyseFile() {
   QSettings settings;
-  const QString path = QFileDialog::getOpenFileName(
-      this, tr("Static capture (project CSV)"), settings.value(kFolderKey).toString(),
-      tr("CSV (*.csv);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(this, tr("Static capture (project CSV)"),
+                                                    settings.value(kFolderKey).toString(),
+                                                    tr("CSV (*.csv);;All files (*)"));
   if (path.isEmpty())
     return;
   settings.setValue(kFolderKey, QFileInfo(path).absolutePath());
   const io::ImuCsvRead read = io::readProjectImuCsv(path.toStdString());
   if (!read.ok || read.samples.empty()) {
-    setStatus(tr("Cannot analyse %1: %2")
-                  .arg(path, read.ok ? tr("no valid data rows") : QString::fromStdString(read.error)));
+    setStatus(
+        tr("Cannot analyse %1: %2")
+            .arg(path, read.ok ? tr("no valid data rows") : QString::fromStdString(read.error)));
     return;
   }
   analyse(read.samples, path);
@@ -349,10 +351,9 @@ void CharacterisationView::analyseFile() {
 
 void CharacterisationView::exportJsonDialog() {
   QSettings settings;
-  const QString path =
-      QFileDialog::getSaveFileName(this, tr("Export noise JSON"),
-                                   settings.value(kFolderKey).toString() + QStringLiteral("/noise.json"),
-                                   tr("JSON (*.json)"));
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export noise JSON"),
+      settings.value(kFolderKey).toString() + QStringLiteral("/noise.json"), tr("JSON (*.json)"));
   if (path.isEmpty())
     return;
   settings.setValue(kFolderKey, QFileInfo(path).absolutePath());
@@ -370,8 +371,7 @@ void CharacterisationView::exportTuningDialog() {
     return;
   settings.setValue(kFolderKey, QFileInfo(path).absolutePath());
   QString error;
-  setStatus(exportTuning(path, &error) ? tr("Saved %1").arg(path)
-                                       : tr("Not saved: %1").arg(error));
+  setStatus(exportTuning(path, &error) ? tr("Saved %1").arg(path) : tr("Not saved: %1").arg(error));
 }
 
 }  // namespace sins::ui
