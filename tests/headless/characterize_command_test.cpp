@@ -104,8 +104,18 @@ TEST_F(CharacterizeCommand, WritesJsonPlotAndTuning) {
   const QJsonObject vrw = axes[5]["velocity_random_walk"].toObject();
   EXPECT_NEAR(vrw["value"].toDouble(), 0.037, 0.0037);
   const QJsonArray table = json["datasheet_comparison"].toArray();
-  ASSERT_EQ(table.size(), 5);
+  ASSERT_EQ(table.size(), 7);
   EXPECT_EQ(table[0]["datasheet"].toDouble(), 0.34);
+  // Bias instability in both conventions: the Allan floor vs the datasheet's 8 deg/h, and the
+  // IEEE B = floor / 0.664 vs 8 / 0.664; per axis, value = ieee_b = allan_floor / 0.664.
+  EXPECT_EQ(table[2]["datasheet"].toDouble(), 8.0);
+  EXPECT_NEAR(table[3]["datasheet"].toDouble(), 8.0 / 0.664, 1e-12);
+  EXPECT_NEAR(table[3]["measured"].toDouble(), table[2]["measured"].toDouble() / 0.664, 1e-9);
+  const QJsonObject bias = axes[0]["bias_instability"].toObject();
+  EXPECT_EQ(bias["value"].toDouble(), bias["ieee_b"].toDouble());
+  EXPECT_NEAR(bias["ieee_b"].toDouble(), bias["allan_floor"].toDouble() / 0.664,
+              1e-12 * bias["ieee_b"].toDouble());
+  EXPECT_GT(bias["tau_s"].toDouble(), 0.0);
 
   QFile svg(path("allan.svg"));
   ASSERT_TRUE(svg.open(QIODevice::ReadOnly));
