@@ -222,7 +222,8 @@ class CalibSessionTest : public QObject {
     uploaded.upload_attempts = 1;
     uploaded.read_back = toWireCalibration(cal);
     session.onUploadResult(uploaded);
-    QVERIFY(wizard.exportPage()->statusText().contains(QStringLiteral("same calibration bit for bit")));
+    QVERIFY(
+        wizard.exportPage()->statusText().contains(QStringLiteral("same calibration bit for bit")));
 
     // The same points through `--headless calibrate`, in process.
     const QString csv = dir.filePath(QStringLiteral("points.csv"));
