@@ -63,6 +63,11 @@ int runFuse(const QStringList& args) {
       QStringLiteral("Dead-reckoning profile: built-in name (lab_floor, carpet, cart,\n"
                      "foot-mounted) or a profile file. Default: lab_floor."),
       QStringLiteral("NAME|FILE"), QStringLiteral("lab floor"));
+  const QCommandLineOption tuning(
+      QStringLiteral("tuning"),
+      QStringLiteral("IMU noise tuning file (from characterize --tuning): sets the AHRS gyro\n"
+                     "noise, bias walk and R0 = Q0 floors (docs/characterisation.md)."),
+      QStringLiteral("FILE"));
   const QCommandLineOption declination(
       QStringLiteral("declination"),
       QStringLiteral("Magnetic declination, degrees east (default 0: magnetic north)."),
@@ -80,13 +85,14 @@ int runFuse(const QStringList& args) {
                                  QStringLiteral("Print nothing on success."));
   const SensorInputOptions input_options;
   input_options.addTo(parser);
-  parser.addOptions(
-      {calibration, mode, frame, profile, declination, no_gates, no_mag, out, summary, quiet});
+  parser.addOptions({calibration, mode, frame, profile, tuning, declination, no_gates, no_mag, out,
+                     summary, quiet});
   if (const auto code = parseCommandLine(
           parser, args, kCommand,
-          QStringLiteral("--input FILE [--calibration cal.json] [--mode seed|mekf] "
-                         "[--frame initial|enu|ned] [--profile NAME|FILE] [--no-gates] "
-                         "[--out track.csv] [--summary summary.json]")))
+          QStringLiteral(
+              "--input FILE [--calibration cal.json] [--mode seed|mekf] "
+              "[--frame initial|enu|ned] [--profile NAME|FILE] [--tuning FILE] [--no-gates] "
+              "[--out track.csv] [--summary summary.json]")))
     return *code;
   if (!input_options.hasInput(parser))
     return fail(kCommand, QStringLiteral("--input is required (see --help)"));
@@ -114,6 +120,11 @@ int runFuse(const QStringList& args) {
   if (!prof.ok)
     return fail(kCommand, prof.error);
   params.dr = prof.profile.params;
+  std::vector<analysis::AppliedSetting> tuning_applied;
+  if (parser.isSet(tuning)) {
+    if (!loadTuning(parser.value(tuning), &params.ahrs, &tuning_applied, &error))
+      return fail(kCommand, error);
+  }
   bool cal_accepted = true;
   if (parser.isSet(calibration) &&
       !applyCalibrationFile(parser.value(calibration), &params, &cal_accepted, &error))
@@ -165,6 +176,10 @@ int runFuse(const QStringList& args) {
     if (parser.isSet(calibration)) {
       settings[QStringLiteral("calibration_file")] = parser.value(calibration);
       settings[QStringLiteral("calibration_accepted")] = cal_accepted;
+    }
+    if (parser.isSet(tuning)) {
+      settings[QStringLiteral("tuning_file")] = parser.value(tuning);
+      settings[QStringLiteral("tuning_applied")] = tuningAppliedJson(tuning_applied);
     }
     s[QStringLiteral("settings")] = settings;
     s[QStringLiteral("track")] = stats.toJson();

@@ -1,9 +1,12 @@
 #pragma once
 // Options shared by `fuse` and `demo`: AHRS mode and frame, DR profile, gates, calibration.
+#include <QJsonArray>
 #include <QString>
 
 #include <string>
+#include <vector>
 
+#include "core/analysis/ahrs_tuning.hpp"
 #include "core/dr/profile.hpp"
 #include "core/pipeline/fusion_pipeline.hpp"
 
@@ -26,5 +29,13 @@ bool loadCalibration(const QString& path, calib::MagCalibration* calibration, bo
 /// on. On any error *params is left as it was: the calibration in use stays in use.
 bool applyCalibrationFile(const QString& path, pipeline::PipelineParams* params, bool* accepted,
                           std::string* error);
+
+/// Reads a noise tuning file (characterize --tuning) and applies it to *ahrs (see
+/// core/analysis/ahrs_tuning.hpp for the fields). False with *error naming the file and line.
+bool loadTuning(const QString& path, ahrs::AhrsParams* ahrs,
+                std::vector<analysis::AppliedSetting>* applied, std::string* error);
+
+/// [{name, unit, default, tuned}, ...] for the summary JSON.
+QJsonArray tuningAppliedJson(const std::vector<analysis::AppliedSetting>& applied);
 
 }  // namespace sins::headless
