@@ -175,8 +175,11 @@ class MainWindowTest : public QObject {
     QCOMPARE(spy.count(), 1);
     auto s = spy.at(0).at(0).value<FusionSettings>();
     QCOMPARE(s.acc_gate_tolerance_m_s2, 0.8);
-    panel->ahrsModeCombo()->setCurrentIndex(1);
-    QCOMPARE(spy.last().at(0).value<FusionSettings>().ahrs_mode, AhrsMode::kMekf);
+    // The panel starts with the pipeline's default mode (mekf); the seed filter is a choice.
+    QCOMPARE(s.ahrs_mode, AhrsMode::kMekf);
+    QCOMPARE(panel->ahrsModeCombo()->currentData().toInt(), int(AhrsMode::kMekf));
+    panel->ahrsModeCombo()->setCurrentIndex(panel->ahrsModeCombo()->findData(int(AhrsMode::kSeed)));
+    QCOMPARE(spy.last().at(0).value<FusionSettings>().ahrs_mode, AhrsMode::kSeed);
     panel->frameCombo()->setCurrentIndex(2);
     QCOMPARE(spy.last().at(0).value<FusionSettings>().nav_frame, NavFrameChoice::kNed);
 
@@ -187,14 +190,14 @@ class MainWindowTest : public QObject {
     panel->setSettings(FusionSettings{});
     QVERIFY(panel->loadProfile(dir.filePath("p.json"), &error));
     QCOMPARE(panel->settings().acc_gate_tolerance_m_s2, 0.8);
-    QCOMPARE(panel->settings().ahrs_mode, AhrsMode::kMekf);
+    QCOMPARE(panel->settings().ahrs_mode, AhrsMode::kSeed);
     QFile bad(dir.filePath("bad.json"));
     QVERIFY(bad.open(QIODevice::WriteOnly));
     bad.write(R"({"ahrs_mode": "kalman"})");
     bad.close();
     QVERIFY(!panel->loadProfile(dir.filePath("bad.json"), &error));
     QVERIFY(error.contains(QStringLiteral("ahrs_mode")));
-    QCOMPARE(panel->settings().ahrs_mode, AhrsMode::kMekf);  // unchanged
+    QCOMPARE(panel->settings().ahrs_mode, AhrsMode::kSeed);  // unchanged
 
     QSignalSpy reset_spy(&window, &MainWindow::resetTrackRequested);
     QSignalSpy reinit_spy(&window, &MainWindow::reinitialiseRequested);

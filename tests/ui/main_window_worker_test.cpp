@@ -15,6 +15,7 @@
 #include "ui/panels/status_panel.hpp"
 #include "ui/plot/time_series_plot.hpp"
 #include "ui/views/quaternion_dcm_view.hpp"
+#include "ui/worker/frame_conversion.hpp"
 #include "ui/worker/worker_thread.hpp"
 
 using namespace sins::ui;
@@ -114,9 +115,11 @@ class MainWindowWorkerTest : public QObject {
     panel->accGateSpin()->setValue(0.8);
     QTRY_VERIFY_WITH_TIMEOUT(seen.applied.has_value(), 2000);
     QCOMPARE(seen.applied->acc_norm_tolerance_m_s2, 0.8);
-    QCOMPARE(seen.applied->ahrs_mode, QStringLiteral("seed"));  // the panel's default
-    panel->ahrsModeCombo()->setCurrentIndex(panel->ahrsModeCombo()->findData(int(AhrsMode::kMekf)));
-    QTRY_COMPARE_WITH_TIMEOUT(seen.applied->ahrs_mode, QStringLiteral("mekf"), 2000);
+    // The panel's default mode is the pipeline's (and the headless fuse's): mekf.
+    QCOMPARE(seen.applied->ahrs_mode, QStringLiteral("mekf"));
+    QCOMPARE(toPipelineParams(FusionSettings{}).ahrs.mode, sins::ahrs::AhrsParams{}.mode);
+    panel->ahrsModeCombo()->setCurrentIndex(panel->ahrsModeCombo()->findData(int(AhrsMode::kSeed)));
+    QTRY_COMPARE_WITH_TIMEOUT(seen.applied->ahrs_mode, QStringLiteral("seed"), 2000);
     panel->frameCombo()->setCurrentIndex(panel->frameCombo()->findData(int(NavFrameChoice::kNed)));
     QTRY_COMPARE_WITH_TIMEOUT(seen.applied->nav_frame, QStringLiteral("ned"), 2000);
     QCOMPARE(seen.applied->acc_norm_tolerance_m_s2, 0.8);  // earlier changes kept

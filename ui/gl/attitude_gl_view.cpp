@@ -1,6 +1,11 @@
 #include "ui/gl/attitude_gl_view.hpp"
 
 #include <QMouseEvent>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLFunctions>
+#include <QPainter>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -20,8 +25,36 @@ QVector3D unit(const std::array<double, 3>& v) {
 
 }  // namespace
 
+// A context of its own on an offscreen surface, and a framebuffer of the view's size.
+class OffscreenGl {
+ public:
+  OffscreenGl() {
+    QSurfaceFormat format;
+    format.setDepthBufferSize(24);
+    context.setFormat(format);
+    ok = context.create();
+    surface.setFormat(context.format());
+    surface.create();
+    ok = ok && surface.isValid();
+  }
+  bool makeCurrent() { return ok && context.makeCurrent(&surface); }
+  void doneCurrent() { context.doneCurrent(); }
+
+  QOpenGLContext context;
+  QOffscreenSurface surface;
+  std::unique_ptr<QOpenGLFramebufferObject> fbo;
+  bool ok = false;
+};
+
 AttitudeGlView::AttitudeGlView(QWidget* parent)
-    : QOpenGLWidget(parent), renderer_(std::make_unique<ColouredRenderer>()) {
+    : QWidget(parent),
+      gl_(std::make_unique<OffscreenGl>()),
+      renderer_(std::make_unique<ColouredRenderer>()) {
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  if (gl_->makeCurrent()) {
+    renderer_->initialize();
+    gl_->doneCurrent();
+  }
   setMinimumSize(200, 200);
   camera_.setDistance(7.0f);
   caption_ = overlay_.addFixed(QColor(40, 40, 40), false);
@@ -37,9 +70,11 @@ AttitudeGlView::AttitudeGlView(QWidget* parent)
 }
 
 AttitudeGlView::~AttitudeGlView() {
-  makeCurrent();
-  renderer_.reset();
-  doneCurrent();
+  if (gl_->makeCurrent()) {
+    renderer_.reset();
+    gl_->fbo.reset();
+    gl_->doneCurrent();
+  }
 }
 
 bool AttitudeGlView::rendererValid() const {
@@ -54,21 +89,57 @@ void AttitudeGlView::setAttitude(const FusionFrame& frame) {
   pitch_deg_ = frame.pitch_rad * kRadToDeg;
   yaw_deg_ = frame.yaw_rad * kRadToDeg;
   has_frame_ = true;
-  update();
+  sceneChanged();
 }
 
 void AttitudeGlView::setNedFrame(bool ned) {
   camera_.setUp(ned ? QVector3D(0, 0, -1) : QVector3D(0, 0, 1));
-  update();
+  sceneChanged();
 }
 
-void AttitudeGlView::initializeGL() {
-  renderer_->initialize();
+void AttitudeGlView::sceneChanged() {
+  image_valid_ = false;
+  update();  // paints (and renders) only if visible
 }
 
-void AttitudeGlView::paintGL() {
+void AttitudeGlView::renderScene() {
+  const qreal dpr = devicePixelRatioF();
+  const QSize size = (QSizeF(std::max(1, width()), std::max(1, height())) * dpr).toSize();
+  if (!gl_->makeCurrent() || !renderer_ || !renderer_->isValid()) {
+    image_ = QImage(size, QImage::Format_RGB32);
+    image_.fill(QColor(247, 249, 250));
+    image_valid_ = true;
+    return;
+  }
+  if (!gl_->fbo || gl_->fbo->size() != size)
+    gl_->fbo = std::make_unique<QOpenGLFramebufferObject>(
+        size, QOpenGLFramebufferObject::CombinedDepthStencil);
+  gl_->fbo->bind();
+  gl_->context.functions()->glViewport(0, 0, size.width(), size.height());
+  drawScene();
+  image_ = gl_->fbo->toImage();
+  image_.setDevicePixelRatio(dpr);
+  gl_->fbo->release();
+  gl_->doneCurrent();
+  image_valid_ = true;
+}
+
+QImage AttitudeGlView::grabFramebuffer() {
+  if (!image_valid_ || image_.size() != (QSizeF(size()) * devicePixelRatioF()).toSize())
+    renderScene();
+  return image_;
+}
+
+void AttitudeGlView::paintEvent(QPaintEvent*) {
+  if (!image_valid_ || image_.size() != (QSizeF(size()) * devicePixelRatioF()).toSize())
+    renderScene();
+  QPainter painter(this);
+  painter.drawImage(QPoint(0, 0), image_);
+}
+
+void AttitudeGlView::drawScene() {
   ++frames_rendered_;
-  auto* f = context()->functions();
+  auto* f = gl_->context.functions();
   f->glClearColor(0.97f, 0.975f, 0.98f, 1.0f);
   f->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   f->glEnable(GL_DEPTH_TEST);
@@ -148,8 +219,10 @@ void AttitudeGlView::paintGL() {
     caption_->setText(text);
 }
 
-void AttitudeGlView::resizeGL(int, int) {
+void AttitudeGlView::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
   overlay_.layoutFixed();
+  sceneChanged();
 }
 
 void AttitudeGlView::mousePressEvent(QMouseEvent* event) {
@@ -160,13 +233,13 @@ void AttitudeGlView::mouseMoveEvent(QMouseEvent* event) {
   if (event->buttons() & Qt::LeftButton) {
     camera_.drag(event->position() - last_mouse_);
     last_mouse_ = event->position();
-    update();
+    sceneChanged();
   }
 }
 
 void AttitudeGlView::wheelEvent(QWheelEvent* event) {
   camera_.zoom(event->angleDelta().y());
-  update();
+  sceneChanged();
 }
 
 }  // namespace sins::ui

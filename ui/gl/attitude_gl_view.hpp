@@ -3,7 +3,13 @@
 // C_b^n inside the navigation frame (grey axes), with the gravity vector (magenta) and the
 // measured magnetic field (cyan) as unit arrows. Orbit with the left mouse button, zoom with the
 // wheel. OpenGL 2.1 / ES2 shaders (see ColouredRenderer).
-#include <QOpenGLWidget>
+//
+// The scene is rendered offscreen (an FBO on its own context) and shown as an image by a plain
+// widget: a QOpenGLWidget would make the whole main window compose through OpenGL on every
+// frame of every plot, which with software OpenGL (llvmpipe) costs more than all the plots. The
+// scene is rendered only when it changed (new attitude, camera, size) and the view is visible.
+#include <QImage>
+#include <QWidget>
 
 #include <array>
 #include <memory>
@@ -15,8 +21,9 @@
 namespace sins::ui {
 
 class ColouredRenderer;
+class OffscreenGl;
 
-class AttitudeGlView : public QOpenGLWidget {
+class AttitudeGlView : public QWidget {
   Q_OBJECT
  public:
   explicit AttitudeGlView(QWidget* parent = nullptr);
@@ -28,17 +35,25 @@ class AttitudeGlView : public QOpenGLWidget {
 
   int framesRendered() const { return frames_rendered_; }
   bool rendererValid() const;
+  /// The rendered scene (rendered now if it is out of date).
+  QImage grabFramebuffer();
 
  protected:
-  void initializeGL() override;
-  void paintGL() override;
+  void paintEvent(QPaintEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
-  void resizeGL(int w, int h) override;
 
  private:
+  void sceneChanged();
+  void renderScene();
+  void drawScene();
+
+  std::unique_ptr<OffscreenGl> gl_;
   std::unique_ptr<ColouredRenderer> renderer_;
+  QImage image_;
+  bool image_valid_ = false;
   OrbitCamera camera_;
   std::array<double, 9> C_nav_body_{1, 0, 0, 0, 1, 0, 0, 0, 1};
   std::array<double, 3> gravity_nav_{0, 0, -1};

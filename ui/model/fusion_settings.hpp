@@ -11,7 +11,7 @@ enum class NavFrameChoice { kInitial, kEnu, kNed };  ///< frame the body is trac
 enum class ZuptDetector { kAccMagnitude, kGyroNorm, kAccVariance, kCombined };
 
 struct FusionSettings {
-  AhrsMode ahrs_mode = AhrsMode::kSeed;
+  AhrsMode ahrs_mode = AhrsMode::kMekf;  ///< as the pipeline (ahrs::AhrsParams) and headless
   NavFrameChoice nav_frame = NavFrameChoice::kInitial;
 
   // Gates of the AHRS updates.

@@ -37,11 +37,14 @@ std::vector<PlotPoint> decimateMinMax(std::size_t begin, std::size_t end, TimeAt
   const double per_column = columns / (t1 - t0);
   std::size_t i = begin;
   while (i < end) {
-    const long column = static_cast<long>(std::floor((t(i) - t0) * per_column));
+    const double column = std::floor((t(i) - t0) * per_column);
+    // Times do not decrease, so sample i stays in this column while its position is below the
+    // column's end: the same test as floor() == column, without a floor per sample.
+    const double column_end = column + 1.0;
     std::size_t first = end, last = end, lo = end, hi = end;
     double lo_v = 0.0, hi_v = 0.0;
     for (; i < end; ++i) {
-      if (static_cast<long>(std::floor((t(i) - t0) * per_column)) != column)
+      if (!((t(i) - t0) * per_column < column_end))
         break;
       const double value = v(i);
       if (!std::isfinite(value))

@@ -1,5 +1,6 @@
 #include "ui/plot/plot_export.hpp"
 
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
@@ -7,6 +8,7 @@
 #include <QPixmap>
 #include <QSettings>
 #include <QSvgGenerator>
+#include <QTextStream>
 #include <QWidget>
 
 namespace sins::ui::plot {
@@ -22,10 +24,16 @@ bool saveWidgetPng(QWidget* widget, const QString& path, QString* error) {
 }
 
 bool saveWidgetSvg(QWidget* widget, const QString& path, const QString& title, QString* error) {
+  return savePaintedSvg(
+      widget->size(), path, title, [widget](QPainter& p) { widget->render(&p); }, error);
+}
+
+bool savePaintedSvg(const QSize& size, const QString& path, const QString& title,
+                    const std::function<void(QPainter&)>& paint, QString* error) {
   QSvgGenerator generator;
   generator.setFileName(path);
-  generator.setSize(widget->size());
-  generator.setViewBox(QRect(QPoint(0, 0), widget->size()));
+  generator.setSize(size);
+  generator.setViewBox(QRect(QPoint(0, 0), size));
   generator.setTitle(title);
   generator.setDescription(QStringLiteral("Exported from SINS Studio"));
   QPainter painter;
@@ -34,9 +42,29 @@ bool saveWidgetSvg(QWidget* widget, const QString& path, const QString& title, Q
       *error = QStringLiteral("could not write the SVG file '%1'").arg(path);
     return false;
   }
-  widget->render(&painter);
+  paint(painter);
   painter.end();
   return QFileInfo(path).size() > 0;
+}
+
+bool saveCsv(const QString& path, const QStringList& columns,
+             const std::function<void(QTextStream&)>& rows, QString* error) {
+  QFile file(path);
+  if (!file.open(QIODevice::WriteOnly | QIODevice::Text | QIODevice::Truncate)) {
+    if (error)
+      *error = QStringLiteral("could not write '%1': %2").arg(path, file.errorString());
+    return false;
+  }
+  QTextStream out(&file);
+  out << columns.join(QLatin1Char(',')) << '\n';
+  rows(out);
+  out.flush();
+  if (file.error() != QFileDevice::NoError) {
+    if (error)
+      *error = QStringLiteral("writing '%1' failed: %2").arg(path, file.errorString());
+    return false;
+  }
+  return true;
 }
 
 void runExportDialog(QWidget* parent, ExportTarget& target, const QString& suggested_name) {

@@ -1,7 +1,14 @@
 #pragma once
-// Saving a plot widget as an image: PNG (pixels as on screen) or SVG (vector, for reports).
+// The one exporter of the plots: PNG (pixels as on screen), SVG (vector, for reports) and CSV
+// (the data), plus the dialog that picks one by the file's suffix.
+#include <QSize>
 #include <QString>
+#include <QStringList>
 
+#include <functional>
+
+class QPainter;
+class QTextStream;
 class QWidget;
 
 namespace sins::ui::plot {
@@ -10,6 +17,12 @@ namespace sins::ui::plot {
 bool saveWidgetPng(QWidget* widget, const QString& path, QString* error = nullptr);
 bool saveWidgetSvg(QWidget* widget, const QString& path, const QString& title,
                    QString* error = nullptr);
+/// SVG of whatever `paint` draws on a canvas of `size` (vector: no cached pixmaps).
+bool savePaintedSvg(const QSize& size, const QString& path, const QString& title,
+                    const std::function<void(QPainter&)>& paint, QString* error = nullptr);
+/// A CSV file: the header line (`columns` joined by commas), then whatever `rows` writes.
+bool saveCsv(const QString& path, const QStringList& columns,
+             const std::function<void(QTextStream&)>& rows, QString* error = nullptr);
 
 /// Asks for a file name (remembering the folder) and saves PNG, SVG or CSV by its suffix.
 /// `csv` writes the data; returns false on cancel or failure.

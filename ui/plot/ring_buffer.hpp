@@ -23,7 +23,10 @@ class RingBuffer {
   /// Element i counted from the oldest (0) to the newest (size() - 1).
   const T& operator[](std::size_t i) const {
     assert(i < size_);
-    return data_[(head_ + i) % data_.size()];
+    // head_ + i < 2 * capacity: one conditional subtraction instead of a division (this is the
+    // innermost access of every plot's decimation).
+    const std::size_t k = head_ + i;
+    return data_[k < data_.size() ? k : k - data_.size()];
   }
   const T& back() const { return (*this)[size_ - 1]; }
   const T& front() const { return (*this)[0]; }

@@ -1,79 +1,40 @@
 #include "ui/plot/xy_track_plot.hpp"
 
-#include <QChart>
-#include <QChartView>
-#include <QContextMenuEvent>
-#include <QFile>
-#include <QLabel>
-#include <QLineSeries>
-#include <QMenu>
-#include <QScatterSeries>
+#include <QApplication>
+#include <QFontMetrics>
+#include <QPainter>
+#include <QPolygonF>
 #include <QTextStream>
-#include <QVBoxLayout>
-#include <QValueAxis>
 
 #include <algorithm>
 #include <cmath>
 
-#include "ui/plot/chart_style.hpp"
-
 namespace sins::ui::plot {
+namespace {
+
+const QColor kTrack(0x1f, 0x4e, 0x9a);
+const QColor kStart(0x2e, 0x9d, 0x3a);
+const QColor kCurrent(0xd6, 0x2a, 0x2a);
+
+QFont readoutFont() {
+  QFont f = QApplication::font();
+  f.setFamily(QStringLiteral("DejaVu Sans Mono"));
+  f.setPointSizeF(8.5);
+  return f;
+}
+
+}  // namespace
 
 XYTrackPlot::XYTrackPlot(const QString& title, const QString& x_title, const QString& y_title,
                          QWidget* parent)
-    : QWidget(parent), title_(title) {
+    : PlotWidget(title, parent) {
   points_.reserve(kCapacity);
-  chart_ = new QChart();
-  styleChart(chart_, title);
-  axis_x_ = new QValueAxis(chart_);
-  axis_y_ = new QValueAxis(chart_);
-  styleAxis(axis_x_, x_title);
-  styleAxis(axis_y_, y_title);
-  chart_->addAxis(axis_x_, Qt::AlignBottom);
-  chart_->addAxis(axis_y_, Qt::AlignLeft);
-
-  track_ = new QLineSeries(chart_);
-  track_->setName(tr("track"));
-  QPen pen(QColor(0x1f, 0x4e, 0x9a));
-  pen.setWidthF(1.6);
-  track_->setPen(pen);
-  start_ = new QScatterSeries(chart_);
-  start_->setName(tr("start"));
-  start_->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
-  start_->setMarkerSize(10);
-  start_->setColor(QColor(0x2e, 0x9d, 0x3a));
-  current_ = new QScatterSeries(chart_);
-  current_->setName(tr("current"));
-  current_->setMarkerSize(11);
-  current_->setColor(QColor(0xd6, 0x2a, 0x2a));
-  for (auto* series : std::initializer_list<QXYSeries*>{track_, start_, current_}) {
-    chart_->addSeries(series);
-    series->attachAxis(axis_x_);
-    series->attachAxis(axis_y_);
-  }
-  axis_x_->setRange(-1, 1);
-  axis_y_->setRange(-1, 1);
-
-  view_ = new QChartView(chart_, this);
-  view_->setRenderHint(QPainter::Antialiasing, true);
-  readout_ = new QLabel(tr("no data"), this);
-  QFont mono = readout_->font();
-  mono.setFamily(QStringLiteral("DejaVu Sans Mono"));
-  mono.setPointSizeF(8.5);
-  readout_->setFont(mono);
-  readout_->setContentsMargins(6, 2, 6, 0);
-  auto* layout = new QVBoxLayout(this);
-  layout->setContentsMargins(0, 0, 0, 0);
-  layout->setSpacing(0);
-  layout->addWidget(readout_);
-  layout->addWidget(view_, 1);
+  frame_.setTitle(title);
+  frame_.setAxisTitles(x_title, y_title);
+  frame_.setXTicks(niceTicks(-1.0, 1.0, frame_.targetTickCount()));
+  frame_.setYTicks(niceTicks(-1.0, 1.0, frame_.targetTickCount()));
+  readout_ = tr("no data");
   setMinimumSize(220, 200);
-
-  // Axis labels change the plot area; redraw then so the scale stays equal on both axes.
-  connect(chart_, &QChart::plotAreaChanged, this, [this] { dirty_ = true; });
-  timer_.setInterval(33);
-  connect(&timer_, &QTimer::timeout, this, &XYTrackPlot::onTimer);
-  timer_.start();
 }
 
 XYTrackPlot::~XYTrackPlot() = default;
@@ -95,110 +56,137 @@ void XYTrackPlot::appendPoint(double x_m, double y_m) {
     points_.resize(w);
   }
   points_.push_back(p);
-  dirty_ = true;
+  markDirty();
 }
 
 void XYTrackPlot::clear() {
   points_.clear();
-  dirty_ = true;
   redrawNow();
-}
-
-void XYTrackPlot::setExternalClock(bool external) {
-  if (external)
-    timer_.stop();
-  else
-    timer_.start();
-}
-
-void XYTrackPlot::onTimer() {
-  if (dirty_ && !paused_ && isVisible())
-    redrawNow();
 }
 
 void XYTrackPlot::resizeEvent(QResizeEvent* event) {
-  QWidget::resizeEvent(event);
-  dirty_ = true;
+  PlotWidget::resizeEvent(event);
+  markDirty();
 }
 
-void XYTrackPlot::redrawNow() {
-  dirty_ = false;
-  ++redraw_count_;
-  QList<QPointF> list(points_.begin(), points_.end());
-  track_->replace(list);
-  start_->replace(points_.empty() ? QList<QPointF>{} : QList<QPointF>{points_.front()});
-  current_->replace(points_.empty() ? QList<QPointF>{} : QList<QPointF>{points_.back()});
-
-  double x_lo = -0.5, x_hi = 0.5, y_lo = -0.5, y_hi = 0.5;
+void XYTrackPlot::updateData() {
+  x_lo_ = -0.5, x_hi_ = 0.5, y_lo_ = -0.5, y_hi_ = 0.5;
   if (!points_.empty()) {
-    x_lo = x_hi = points_.front().x();
-    y_lo = y_hi = points_.front().y();
+    x_lo_ = x_hi_ = points_.front().x();
+    y_lo_ = y_hi_ = points_.front().y();
     for (const QPointF& p : points_) {
-      x_lo = std::min(x_lo, p.x());
-      x_hi = std::max(x_hi, p.x());
-      y_lo = std::min(y_lo, p.y());
-      y_hi = std::max(y_hi, p.y());
+      x_lo_ = std::min(x_lo_, p.x());
+      x_hi_ = std::max(x_hi_, p.x());
+      y_lo_ = std::min(y_lo_, p.y());
+      y_hi_ = std::max(y_hi_, p.y());
     }
   }
-  // Equal scale: the same metres per pixel on both axes, at least 1 m visible.
-  const QRectF area = chart_->plotArea();
-  const double w_px = std::max(10.0, area.width());
-  const double h_px = std::max(10.0, area.height());
-  const double span_x = std::max(1.0, x_hi - x_lo) * 1.15;
-  const double span_y = std::max(1.0, y_hi - y_lo) * 1.15;
-  const double m_per_px = std::max(span_x / w_px, span_y / h_px);
-  const double cx = 0.5 * (x_lo + x_hi), cy = 0.5 * (y_lo + y_hi);
-  axis_x_->setRange(cx - 0.5 * m_per_px * w_px, cx + 0.5 * m_per_px * w_px);
-  axis_y_->setRange(cy - 0.5 * m_per_px * h_px, cy + 0.5 * m_per_px * h_px);
-
   if (points_.empty()) {
-    readout_->setText(tr("no data"));
+    readout_ = tr("no data");
   } else {
     const QPointF d = points_.back() - points_.front();
-    readout_->setText(tr("X = %1 m   Y = %2 m   distance from start = %3 m")
-                          .arg(points_.back().x(), 0, 'f', 3)
-                          .arg(points_.back().y(), 0, 'f', 3)
-                          .arg(std::hypot(d.x(), d.y()), 0, 'f', 3));
+    readout_ = tr("X = %1 m   Y = %2 m   distance from start = %3 m")
+                   .arg(points_.back().x(), 0, 'f', 3)
+                   .arg(points_.back().y(), 0, 'f', 3)
+                   .arg(std::hypot(d.x(), d.y()), 0, 'f', 3);
   }
+}
+
+int XYTrackPlot::readoutHeight(int width) const {
+  // Wraps in a narrow dock rather than being cut off.
+  return QFontMetrics(readoutFont())
+             .boundingRect(QRect(0, 0, std::max(40, width - 8), 1000), Qt::TextWordWrap, readout_)
+             .height() +
+         1;
+}
+
+QRectF XYTrackPlot::fitRanges(const QRect& rect) {
+  const int top = readoutHeight(rect.width());
+  const double span_x = std::max(1.0, x_hi_ - x_lo_) * 1.15;
+  const double span_y = std::max(1.0, y_hi_ - y_lo_) * 1.15;
+  const double cx = 0.5 * (x_lo_ + x_hi_), cy = 0.5 * (y_lo_ + y_hi_);
+  QRectF area = frame_.plotArea(rect, top);
+  // Twice: the y labels' width (hence the area) depends on the range.
+  for (int pass = 0; pass < 2; ++pass) {
+    const double w_px = std::max(10.0, area.width());
+    const double h_px = std::max(10.0, area.height());
+    const double m_per_px = std::max(span_x / w_px, span_y / h_px);
+    const double hx = 0.5 * m_per_px * w_px, hy = 0.5 * m_per_px * h_px;
+    AxisTicks x = niceTicks(cx - hx, cx + hx, frame_.targetTickCount());
+    AxisTicks y = niceTicks(cy - hy, cy + hy, frame_.targetTickCount());
+    frame_.setXTicks(x);
+    frame_.setYTicks(y);
+    area = frame_.plotArea(rect, top);
+  }
+  return area;
+}
+
+void XYTrackPlot::paintPlot(QPainter& painter, const QRect& rect, bool for_export) {
+  area_ = fitRanges(rect);
+  const int top = readoutHeight(rect.width());
+  frame_.paint(painter, rect, top, !for_export);
+  const QRectF& area = area_;
+
+  painter.save();
+  painter.setClipRect(area);
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  QPolygonF line;
+  line.reserve(static_cast<qsizetype>(std::min<std::size_t>(points_.size(), 8192)));
+  for (const QPointF& p : points_) {
+    const QPointF px = frame_.map(area, p.x(), p.y());
+    if (line.isEmpty() || std::abs(px.x() - line.back().x()) >= 0.7 ||
+        std::abs(px.y() - line.back().y()) >= 0.7)
+      line.append(px);
+  }
+  if (!points_.empty() && line.back() != frame_.map(area, points_.back().x(), points_.back().y()))
+    line.append(frame_.map(area, points_.back().x(), points_.back().y()));
+  drawn_points_ = static_cast<int>(line.size());
+  painter.setPen(QPen(kTrack, 1.6));
+  painter.drawPolyline(line);
+  if (!points_.empty()) {
+    const QPointF start = frame_.map(area, points_.front().x(), points_.front().y());
+    painter.fillRect(QRectF(start - QPointF(5, 5), QSizeF(10, 10)), kStart);
+    painter.setPen(QPen(Qt::white, 1.5));
+    painter.setBrush(kCurrent);
+    painter.drawEllipse(line.back(), 5.5, 5.5);
+  }
+  painter.restore();
+
+  // Scale bar: a clean length near a fifth of the plot width, bottom right.
+  const double m_per_px = metresPerPixelX();
+  scale_bar_m_ = niceStep(0.2 * area.width() * m_per_px);
+  const double bar_px = scale_bar_m_ / m_per_px;
+  const QPointF end(area.right() - 10, area.bottom() - 10);
+  painter.setPen(QPen(QColor(0x30, 0x30, 0x30), 2));
+  painter.drawLine(end - QPointF(bar_px, 0), end);
+  painter.drawLine(end - QPointF(bar_px, 4), end - QPointF(bar_px, -4));
+  painter.drawLine(end - QPointF(0, 4), end + QPointF(0, 4));
+  painter.setFont(frame_.labelFont());
+  painter.drawText(QRectF(end.x() - bar_px, end.y() - 20, bar_px, 14), Qt::AlignCenter,
+                   tickLabel(scale_bar_m_, scale_bar_m_) + QStringLiteral(" m"));
+
+  painter.setFont(readoutFont());
+  painter.setPen(QColor(0x20, 0x20, 0x20));
+  painter.drawText(QRect(rect.left() + 6, rect.top() + frame_.titleHeight(), rect.width() - 8, top),
+                   Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap, readout_);
 }
 
 double XYTrackPlot::metresPerPixelX() const {
-  return (axis_x_->max() - axis_x_->min()) / std::max(1.0, chart_->plotArea().width());
+  return (frame_.xTicks().hi - frame_.xTicks().lo) / std::max(1.0, area_.width());
 }
 
 double XYTrackPlot::metresPerPixelY() const {
-  return (axis_y_->max() - axis_y_->min()) / std::max(1.0, chart_->plotArea().height());
-}
-
-bool XYTrackPlot::exportPng(const QString& path, QString* error) {
-  redrawNow();
-  return saveWidgetPng(this, path, error);
-}
-
-bool XYTrackPlot::exportSvg(const QString& path, QString* error) {
-  redrawNow();
-  return saveWidgetSvg(this, path, title_, error);
+  return (frame_.yTicks().hi - frame_.yTicks().lo) / std::max(1.0, area_.height());
 }
 
 bool XYTrackPlot::exportCsv(const QString& path, QString* error) {
-  QFile file(path);
-  if (!file.open(QIODevice::WriteOnly | QIODevice::Text | QIODevice::Truncate)) {
-    if (error)
-      *error = QStringLiteral("could not write '%1': %2").arg(path, file.errorString());
-    return false;
-  }
-  QTextStream out(&file);
-  out << "x_m,y_m\n";
-  for (const QPointF& p : points_)
-    out << QString::number(p.x(), 'g', 9) << ',' << QString::number(p.y(), 'g', 9) << '\n';
-  return true;
-}
-
-void XYTrackPlot::contextMenuEvent(QContextMenuEvent* event) {
-  QMenu menu(this);
-  QAction* exporter = menu.addAction(tr("Export as PNG / SVG / CSV…"));
-  if (menu.exec(event->globalPos()) == exporter)
-    runExportDialog(this, *this, QStringLiteral("track.png"));
+  return saveCsv(
+      path, {QStringLiteral("x_m"), QStringLiteral("y_m")},
+      [this](QTextStream& out) {
+        for (const QPointF& p : points_)
+          out << QString::number(p.x(), 'g', 9) << ',' << QString::number(p.y(), 'g', 9) << '\n';
+      },
+      error);
 }
 
 }  // namespace sins::ui::plot

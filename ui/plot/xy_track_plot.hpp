@@ -1,30 +1,22 @@
 #pragma once
-// Top view of a track (X-Y in metres) with start and current markers, drawn at equal scale on
-// both axes so distances and angles look true. Part of the plotting adapter (Qt Charts).
+// Top view of a track (X-Y in metres) with start and current markers and a scale bar, drawn at
+// equal scale on both axes so distances and angles look true. Part of the plotting adapter
+// (painted with QPainter, like TimeSeriesPlot).
 //
 // Memory is bounded: at most kCapacity points are kept; when full, every other point is dropped
 // (the start and the newest points stay), and points closer than kMinStep_m to the previous one
-// are not stored at all (a board at rest adds nothing).
+// are not stored at all (a board at rest adds nothing). Drawing skips points that fall on the
+// pixel of the previous one.
 #include <QPointF>
-#include <QTimer>
-#include <QWidget>
 
 #include <vector>
 
-#include "ui/plot/plot_export.hpp"
-
-QT_BEGIN_NAMESPACE
-class QChart;
-class QChartView;
-class QLineSeries;
-class QScatterSeries;
-class QValueAxis;
-QT_END_NAMESPACE
-class QLabel;
+#include "ui/plot/plot_frame.hpp"
+#include "ui/plot/plot_widget.hpp"
 
 namespace sins::ui::plot {
 
-class XYTrackPlot : public QWidget, public ExportTarget {
+class XYTrackPlot : public PlotWidget {
   Q_OBJECT
  public:
   static constexpr std::size_t kCapacity = 20000;
@@ -36,44 +28,37 @@ class XYTrackPlot : public QWidget, public ExportTarget {
 
   void appendPoint(double x_m, double y_m);
   void clear();
-  void setPaused(bool paused) { paused_ = paused; }
-  void redrawNow();
-  /// As TimeSeriesPlot::tick / setExternalClock: one frame of the owner's redraw clock.
-  void tick() { onTimer(); }
-  void setExternalClock(bool external);
 
-  int redrawCount() const { return redraw_count_; }
   std::size_t storedPointCount() const { return points_.size(); }
   QPointF currentPoint() const { return points_.empty() ? QPointF() : points_.back(); }
-  /// Metres per pixel on each axis after the last redraw (equal when the aspect is kept).
+  /// Metres per pixel on each axis after the last paint (equal: the aspect is kept).
   double metresPerPixelX() const;
   double metresPerPixelY() const;
+  /// Length of the scale bar of the last paint, metres (a clean number).
+  double scaleBarMetres() const { return scale_bar_m_; }
+  /// Points drawn by the last paint (after skipping those on the same pixel).
+  int drawnPointCount() const { return drawn_points_; }
 
-  bool exportPng(const QString& path, QString* error) override;
-  bool exportSvg(const QString& path, QString* error) override;
   bool exportCsv(const QString& path, QString* error) override;
 
  protected:
-  void contextMenuEvent(QContextMenuEvent* event) override;
+  void updateData() override;
+  void paintPlot(QPainter& painter, const QRect& rect, bool for_export) override;
+  QString exportName() const override { return QStringLiteral("track.png"); }
   void resizeEvent(QResizeEvent* event) override;
 
  private:
-  void onTimer();
+  /// Axis ranges with the same metres per pixel on both axes for the plot area of `rect`.
+  QRectF fitRanges(const QRect& rect);
+  int readoutHeight(int width) const;
 
-  QString title_;
   std::vector<QPointF> points_;
-  QChart* chart_ = nullptr;
-  QChartView* view_ = nullptr;
-  QValueAxis* axis_x_ = nullptr;
-  QValueAxis* axis_y_ = nullptr;
-  QLineSeries* track_ = nullptr;
-  QScatterSeries* start_ = nullptr;
-  QScatterSeries* current_ = nullptr;
-  QLabel* readout_ = nullptr;
-  QTimer timer_;
-  bool dirty_ = false;
-  bool paused_ = false;
-  int redraw_count_ = 0;
+  double x_lo_ = -0.5, x_hi_ = 0.5, y_lo_ = -0.5, y_hi_ = 0.5;  // data bounds
+  PlotFrame frame_;
+  QString readout_;
+  QRectF area_;  // plot area of the last paint
+  double scale_bar_m_ = 0.0;
+  int drawn_points_ = 0;
 };
 
 }  // namespace sins::ui::plot
