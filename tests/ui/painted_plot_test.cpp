@@ -202,11 +202,12 @@ class PaintedPlotTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&track));
     for (int i = 0; i <= 1000; ++i)
       track.appendPoint(0.012 * i, 0.004 * i);  // a 12.6 m diagonal
+    const int paints = track.paintCount();
     track.redrawNow();
-    QTRY_VERIFY(track.scaleBarMetres() > 0.0);
+    QTRY_VERIFY(track.paintCount() > paints);
     const double bar = track.scaleBarMetres();
     QCOMPARE(niceStep(bar), bar);
-    QVERIFY(bar >= 1.0 && bar <= 5.0);
+    QVERIFY2(bar >= 1.0 && bar <= 5.0, qPrintable(QString::number(bar)));
     QVERIFY(track.drawnPointCount() < 1001);  // points on the same pixel are skipped
     QVERIFY(track.drawnPointCount() > 100);
   }

@@ -20,7 +20,7 @@ class PlotFrame {
   /// Small multiples: smaller fonts, no x labels or axis titles, fewer ticks.
   void setCompact(bool compact);
   bool compact() const { return compact_; }
-  int targetTickCount() const { return compact_ ? 3 : 6; }
+  int targetTickCount() const { return compact_ ? 4 : 6; }
   void setXTicks(const AxisTicks& ticks);
   void setYTicks(const AxisTicks& ticks);
   const AxisTicks& xTicks() const { return x_; }

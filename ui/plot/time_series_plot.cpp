@@ -196,7 +196,7 @@ void TimeSeriesPlot::updateData() {
     // keeps the labels still).
     const double span = std::max(hi - lo, min_y_span_);
     const double current = y_hi_ - y_lo_;
-    if (lo < y_lo_ || hi > y_hi_ || span < 0.4 * current) {
+    if (lo < y_lo_ || hi > y_hi_ || span < 0.4 * current || current < min_y_span_) {
       const double mid = 0.5 * (lo + hi);
       const double half = 0.5 * span * 1.15;
       const AxisTicks ticks = niceRange(mid - half, mid + half, frame_.targetTickCount());
