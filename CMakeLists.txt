@@ -36,7 +36,7 @@ add_subdirectory(io/wire)   # plain C/C++ wire format and decoders: no Qt
 add_subdirectory(app/sim)   # sins-sim: plain C++, no Qt
 
 if(SINS_WITH_QT)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort Widgets Charts OpenGLWidgets Svg Test)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort Widgets OpenGLWidgets Svg Test)
   qt_standard_project_setup()
   add_subdirectory(io)
   add_subdirectory(ui)

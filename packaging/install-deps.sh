@@ -7,7 +7,7 @@ PACKAGES=(
   # toolchain
   build-essential cmake ninja-build pkg-config git clang libclang-rt-14-dev clang-format
   # libraries
-  libeigen3-dev qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-charts-dev
+  libeigen3-dev qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev
   qt6-serialport-dev qt6-svg-dev libgl1-mesa-dev
   # tests and benchmarks
   googletest libgtest-dev libgmock-dev libbenchmark-dev

@@ -4,4 +4,4 @@ file(GLOB_RECURSE SINS_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(sins_ui STATIC ${SINS_UI_SOURCES})
 sins_target_options(sins_ui)
 target_include_directories(sins_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sins_ui PUBLIC sins_io Qt6::Widgets Qt6::Charts Qt6::OpenGLWidgets Qt6::Svg)
+target_link_libraries(sins_ui PUBLIC sins_io Qt6::Widgets Qt6::OpenGLWidgets Qt6::Svg)

@@ -1,6 +1,6 @@
 #pragma once
 // Text over a QOpenGLWidget as child QLabels rather than QPainter-on-GL (which shares font
-// engines with Qt Charts and did not show up reliably on llvmpipe). Labels at projected 3-D
+// engines and did not show up reliably on llvmpipe). Labels at projected 3-D
 // points move only when they shift by a pixel or more, so there is no repaint loop.
 #include <QLabel>
 #include <QPointF>
