@@ -11,6 +11,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "io/file/write_fully.hpp"
@@ -174,6 +175,20 @@ class JsonReader {
         return std::vector<double>(static_cast<std::size_t>(n), 0.0);
       }
       out.push_back(e.toDouble());
+    }
+    return out;
+  }
+  /// An array of n non-negative whole numbers that fit an int (cell counts).
+  std::vector<int> counts(const char* key, qsizetype n) {
+    const std::vector<double> v = numbers(key, n);
+    std::vector<int> out(v.size(), 0);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (v[i] < 0.0 || v[i] > static_cast<double>(std::numeric_limits<int>::max()) ||
+          v[i] != std::floor(v[i])) {  // out of range: the cast is UB
+        fail(key, "element " + std::to_string(i) + " must be a non-negative whole number");
+        return std::vector<int>(v.size(), 0);
+      }
+      out[i] = static_cast<int>(v[i]);
     }
     return out;
   }
@@ -411,9 +426,9 @@ MagCalibrationFileResult magCalibrationFromJson(const std::string& json) {
     x.hard_iron_sigma_uT = m.vector3("hard_iron_sigma_uT");
     x.dip_angle_mean_deg = m.number("dip_angle_mean_deg", true);
     x.dip_angle_std_deg = m.number("dip_angle_std_deg", true);
-    const auto cells = m.numbers("cell_counts", calib::kSphereCellCount);
+    const std::vector<int> cells = m.counts("cell_counts", calib::kSphereCellCount);
     for (std::size_t c = 0; c < cells.size(); ++c) {
-      x.cell_counts[c] = static_cast<int>(cells[c]);
+      x.cell_counts[c] = cells[c];
     }
   }
   const double samples = root.number("sample_count");

@@ -18,6 +18,8 @@ case "${1:-}" in
 esac
 seconds=${1:-30}
 build=${2:-build/fuzz}
+# A fixed seed makes a CI run repeat the same mutation sequence (SINS_FUZZ_SEED=0: random).
+seed=${SINS_FUZZ_SEED:-1}
 targets=(binary_decoder text_decoders sensor_import dr_profile noise_tuning calibration_file)
 
 if [[ $mode != run ]]; then
@@ -35,7 +37,7 @@ for t in "${targets[@]}"; do
   echo "== fuzz_$t for ${seconds}s"
   # detect_leaks: the readers must not leak on any input. halt_on_error: first report fails.
   if ASAN_OPTIONS=detect_leaks=1:halt_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    "$exe" -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
+    "$exe" -seed="$seed" -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
       -print_final_stats=1 -artifact_prefix="$build/artifacts/$t-" \
       "$scratch" "tests/fuzz/corpus/$t" >"$build/fuzz_$t.log" 2>&1; then
     grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb|cov: " "$build/fuzz_$t.log" | tail -n 3

@@ -133,6 +133,24 @@ TEST(CalibFile, JsonErrorsNameEveryMalformedField) {
   EXPECT_NE(magCalibrationFromJson("[1, 2]").error.find("not a JSON object"), std::string::npos);
 }
 
+// Found by fuzz_calibration_file: a cell count beyond int was cast to int (undefined behaviour).
+TEST(CalibFile, CellCountsMustBeWholeNumbersThatFitAnInt) {
+  const std::string json = magCalibrationToJson(sampleRecord());
+  const std::size_t at = json.find("\"cell_counts\": [");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t first = json.find_first_of("0123456789", at);
+  const std::size_t end = json.find_first_not_of("0123456789", first);
+  for (const char* bad : {"2.22222e+20", "-1", "2.5", "2147483648"}) {
+    const std::string corrupt = json.substr(0, first) + bad + json.substr(end);
+    const MagCalibrationFileResult r = magCalibrationFromJson(corrupt);
+    EXPECT_FALSE(r.ok) << bad;
+    EXPECT_NE(r.error.find("metrics.cell_counts: element 0 must be a non-negative whole number"),
+              std::string::npos)
+        << bad << ": " << r.error;
+  }
+  EXPECT_TRUE(magCalibrationFromJson(json).ok);
+}
+
 TEST(CalibFile, NonPositiveDefiniteSoftIronIsRefused) {
   MagCalibrationRecord rec = sampleRecord();
   rec.calibration.soft_iron_W(2, 2) = -1.0;
