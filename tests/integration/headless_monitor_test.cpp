@@ -65,25 +65,38 @@ struct Link {
 TEST(HeadlessMonitor, PtyRecordingThenCalibrateAndFuseWithinBars) {
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());
+  // The simulated device has no flow control (like a UART): when the machine is so loaded that
+  // the monitor is not scheduled for ~40 ms, sins-sim drops what the pty cannot hold, the
+  // recording has a gap (the monitor reports it as "lost N") and no estimator can be held to
+  // the bars. Such a run is retried once, and said so; a second lossy run fails the test.
   Link tumble, chair;
-  tumble.recording = dir.filePath("tumble.sinsrec");
-  chair.recording = dir.filePath("chair.sinsrec");
-  chair.truth = dir.filePath("chair_truth.csv");
-  // A long initial rest, so that the AHRS finds its static alignment window although the monitor
-  // connects a moment after the simulator starts streaming.
-  // A dense tumble (100 poses, short stops) so that the calibration is accepted.
-  ASSERT_TRUE(tumble.startSim({"--scenario", "calibration-tumble", "--seed", "5", "--duration",
-                               "125", "--param", "initial_rest_s=8", "--param", "poses=100",
-                               "--param", "tumble_stop_s=0.1", "--pty", "--realtime", "14"}));
-  ASSERT_TRUE(
-      chair.startSim({"--scenario", "chair-circle", "--seed", "6", "--duration", "95", "--param",
-                      "initial_rest_s=8", "--pty", "--realtime", "10", "--truth", chair.truth}));
-  tumble.startMonitor();
-  chair.startMonitor();
-  const int tumble_exit = tumble.finishMonitor();
-  const int chair_exit = chair.finishMonitor();
-  std::printf("[headless] monitor (tumble):\n%s", tumble.monitor_out.toStdString().c_str());
-  std::printf("[headless] monitor (chair):\n%s", chair.monitor_out.toStdString().c_str());
+  int tumble_exit = -1, chair_exit = -1;
+  for (int attempt = 1; attempt <= 2; ++attempt) {
+    tumble = Link{};
+    chair = Link{};
+    tumble.recording = dir.filePath(QStringLiteral("tumble%1.sinsrec").arg(attempt));
+    chair.recording = dir.filePath(QStringLiteral("chair%1.sinsrec").arg(attempt));
+    chair.truth = dir.filePath(QStringLiteral("chair_truth%1.csv").arg(attempt));
+    // A long initial rest, so that the AHRS finds its static alignment window although the
+    // monitor connects a moment after the simulator starts streaming.
+    // A dense tumble (100 poses, short stops) so that the calibration is accepted.
+    ASSERT_TRUE(tumble.startSim({"--scenario", "calibration-tumble", "--seed", "5", "--duration",
+                                 "125", "--param", "initial_rest_s=8", "--param", "poses=100",
+                                 "--param", "tumble_stop_s=0.1", "--pty", "--realtime", "14"}));
+    ASSERT_TRUE(
+        chair.startSim({"--scenario", "chair-circle", "--seed", "6", "--duration", "95", "--param",
+                        "initial_rest_s=8", "--pty", "--realtime", "10", "--truth", chair.truth}));
+    tumble.startMonitor();
+    chair.startMonitor();
+    tumble_exit = tumble.finishMonitor();
+    chair_exit = chair.finishMonitor();
+    std::printf("[headless] monitor (tumble):\n%s", tumble.monitor_out.toStdString().c_str());
+    std::printf("[headless] monitor (chair):\n%s", chair.monitor_out.toStdString().c_str());
+    if (chair.monitor_out.contains(QStringLiteral("lost 0, ")))
+      break;
+    std::printf("[headless] attempt %d: the simulator dropped samples under load; %s\n", attempt,
+                attempt == 1 ? "retrying once" : "giving up");
+  }
   ASSERT_EQ(tumble_exit, 0) << tumble.monitor_err.toStdString();
   ASSERT_EQ(chair_exit, 0) << chair.monitor_err.toStdString();
   // Once per second: about 10 status lines with rates and the attitude.
