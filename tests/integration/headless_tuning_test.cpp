@@ -11,37 +11,11 @@
 #include <QTemporaryDir>
 
 #include <cstdio>
-#include <unordered_map>
 
 #include "tests/integration/headless_test_support.hpp"
 
 namespace sins::headless::test {
 namespace {
-
-/// Attitude RMS (deg) of a fuse track (ENU) against the truth (ENU), over every aligned row.
-double attitudeRmsDeg(const Csv& track, const Csv& truth) {
-  std::unordered_map<long long, std::size_t> by_time;
-  const int tt = truth.column("t"), t_qw = truth.column("qw");
-  for (std::size_t i = 0; i < truth.rows.size(); ++i)
-    by_time[std::llround(truth.rows[i][tt] * 1e6)] = i;
-  const int c_t = track.column("t"), c_qw = track.column("qw"), c_al = track.column("aligned");
-  double sum_sq = 0.0;
-  std::size_t n = 0;
-  for (const auto& row : track.rows) {
-    if (row[c_al] < 0.5)
-      continue;
-    const auto it = by_time.find(std::llround(row[c_t] * 1e6));
-    if (it == by_time.end())
-      continue;
-    const auto& tr = truth.rows[it->second];
-    const Eigen::Quaterniond q_est(row[c_qw], row[c_qw + 1], row[c_qw + 2], row[c_qw + 3]);
-    const Eigen::Quaterniond q_true(tr[t_qw], tr[t_qw + 1], tr[t_qw + 2], tr[t_qw + 3]);
-    const double a = q_est.angularDistance(q_true);
-    sum_sq += a * a;
-    ++n;
-  }
-  return n > 1000 ? std::sqrt(sum_sq / double(n)) * 180.0 / M_PI : NAN;
-}
 
 /// Tuned may exceed default by at most 2 %: on the simulated ADIS16470 the two agree to 4 digits
 /// (the tuning only raises the MEKF noises, which it does not need to, and the seed's own 2 s
@@ -95,7 +69,9 @@ TEST(HeadlessTuning, DerivedTuningIsNoWorseThanDefaults) {
             args << "--tuning" << tuning;
           const RunResult f = runStudio(args);
           ASSERT_TRUE(f.exit_code == 0 || f.exit_code == 2) << f.err.toStdString();
-          rms[tuned] = attitudeRmsDeg(readCsv(track.toStdString()), truth_csv);
+          const TrackErrors e = compareWithTruth(readCsv(track.toStdString()), truth_csv);
+          ASSERT_GT(e.compared, 1000u) << scenario << " " << mode;
+          rms[tuned] = e.attitude_rms_deg;
         }
         std::printf(
             "[tuning] %-18s seed %d %-4s  attitude RMS default %.4f deg  tuned %.4f deg"
