@@ -9,7 +9,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 #include <QTextStream>
 
 #include <array>
@@ -20,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "app/headless/command_support.hpp"
 #include "app/headless/headless.hpp"
 #include "core/analysis/allan_svg.hpp"
 #include "core/analysis/characterization.hpp"
@@ -30,16 +30,8 @@
 namespace sins::headless {
 namespace {
 
+const QString kCommand = QStringLiteral("characterize");
 using analysis::Characterization;
-
-bool saveAtomically(const QString& path, const QByteArray& bytes, QString& error) {
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
-    error = QStringLiteral("cannot write '%1': %2").arg(path, file.errorString());
-    return false;
-  }
-  return true;
-}
 
 void printTable(const Characterization& c) {
   QTextStream out(stdout);
@@ -64,11 +56,6 @@ void printTable(const Characterization& c) {
   }
 }
 
-int fail(const QString& message) {
-  QTextStream(stderr) << "sins-studio characterize: " << message << "\n";
-  return kExitError;
-}
-
 }  // namespace
 
 int runCharacterize(const QStringList& args) {
@@ -78,8 +65,6 @@ int runCharacterize(const QStringList& args) {
       "deviation (ARW/VRW at 1 s, bias instability, rate random walk), a comparison with the\n"
       "ADIS16470 datasheet and the noise tuning a fusion filter loads.\n"
       "Input: project CSV with the header t,gx,gy,gz,ax,ay,az,mx,my,mz (SI units)."));
-  const QCommandLineOption help_option({QStringLiteral("h"), QStringLiteral("help")},
-                                       QStringLiteral("Show this help."));
   const QCommandLineOption input_option(QStringLiteral("input"),
                                         QStringLiteral("Static capture (project CSV)."),
                                         QStringLiteral("FILE"));
@@ -92,60 +77,56 @@ int runCharacterize(const QStringList& args) {
   const QCommandLineOption tuning_option(
       QStringLiteral("tuning"), QStringLiteral("Noise tuning file (key = value) for fuse."),
       QStringLiteral("FILE"));
-  parser.addOptions({help_option, input_option, out_option, plot_option, tuning_option});
-  if (!parser.parse(args))
-    return fail(parser.errorText());
-  if (parser.isSet(help_option)) {
-    QTextStream(stdout) << "Usage: sins-studio --headless characterize --input FILE --out FILE "
-                           "[--plot FILE.svg] [--tuning FILE]\n"
-                        << parser.helpText().section(QLatin1Char('\n'), 1);
-    return kExitOk;
-  }
-  if (!parser.positionalArguments().isEmpty())
-    return fail(
-        QStringLiteral("unexpected argument '%1'").arg(parser.positionalArguments().front()));
+  parser.addOptions({input_option, out_option, plot_option, tuning_option});
+  if (const auto code = parseCommandLine(
+          parser, args, kCommand,
+          QStringLiteral("--input FILE --out FILE [--plot FILE.svg] [--tuning FILE]")))
+    return *code;
   if (!parser.isSet(input_option) || !parser.isSet(out_option))
-    return fail(QStringLiteral("--input and --out are required (see --help)"));
+    return fail(kCommand, QStringLiteral("--input and --out are required (see --help)"));
   const QString plot = parser.value(plot_option);
   if (parser.isSet(plot_option)) {
     const QString suffix = QFileInfo(plot).suffix().toLower();
     if (suffix == QStringLiteral("png"))
-      return fail(
-          QStringLiteral("PNG plots are not supported in headless mode (no QtGui); "
-                         "use --plot FILE.svg"));
+      return fail(kCommand,
+                  QStringLiteral("PNG plots are not supported in headless mode (no QtGui); "
+                                 "use --plot FILE.svg"));
     if (suffix != QStringLiteral("svg"))
-      return fail(QStringLiteral("--plot must name an .svg file, got '%1'").arg(plot));
+      return fail(kCommand, QStringLiteral("--plot must name an .svg file, got '%1'").arg(plot));
   }
 
   const QString input = parser.value(input_option);
   const io::ImuCsvRead csv = io::readProjectImuCsv(input.toStdString());
   if (!csv.ok)
-    return fail(QString::fromStdString(csv.error));
+    return fail(kCommand, QString::fromStdString(csv.error));
   if (csv.samples.empty())
-    return fail(QStringLiteral("'%1' has no valid data rows (%2 malformed, first on line %3)")
+    return fail(kCommand,
+                QStringLiteral("'%1' has no valid data rows (%2 malformed, first on line %3)")
                     .arg(input)
                     .arg(csv.bad_rows)
                     .arg(csv.first_bad_line));
   const Characterization c = analysis::characterize(csv.samples);
   if (!c.ok)
-    return fail(QString::fromStdString(c.error));
+    return fail(kCommand, QString::fromStdString(c.error));
 
-  QString error;
   const QByteArray json =
       QJsonDocument(io::characterizationJson(c, {input, static_cast<qint64>(csv.samples.size()),
                                                  static_cast<qint64>(csv.bad_rows),
                                                  static_cast<qint64>(csv.first_bad_line)}))
           .toJson(QJsonDocument::Indented);
-  if (!saveAtomically(parser.value(out_option), json, error))
-    return fail(error);
-  if (parser.isSet(plot_option) &&
-      !saveAtomically(plot, QByteArray::fromStdString(analysis::allanPlotSvg(c)), error))
-    return fail(error);
+  if (const std::string e =
+          writeWholeFile(parser.value(out_option), std::string_view(json.constData(), json.size()));
+      !e.empty())
+    return fail(kCommand, e);
+  if (parser.isSet(plot_option)) {
+    if (const std::string e = writeWholeFile(plot, analysis::allanPlotSvg(c)); !e.empty())
+      return fail(kCommand, e);
+  }
   if (parser.isSet(tuning_option)) {
     const std::string e =
         analysis::saveNoiseTuning(parser.value(tuning_option).toStdString(), c.tuning);
     if (!e.empty())
-      return fail(QString::fromStdString(e));
+      return fail(kCommand, e);
   }
   printTable(c);
   return kExitOk;
