@@ -17,6 +17,16 @@ class ByteSink {
   virtual std::string error() const { return {}; }
 };
 
+/// Hands a writer's buffered bytes to the sink and flushes it: the one flush step of every
+/// sins-sim output writer. False with *error (the sink's reason) on a hard error.
+inline bool writeAndFlush(ByteSink& sink, const char* data, std::size_t size, std::string* error) {
+  if ((size > 0 && !sink.write(data, size)) || !sink.flush()) {
+    *error = sink.error();
+    return false;
+  }
+  return true;
+}
+
 /// File sink; path "-" means stdout.
 std::unique_ptr<ByteSink> openFileSink(const std::string& path, std::string& error);
 

@@ -14,16 +14,9 @@ class BufferedCsvWriter : public OutputWriter {
  public:
   explicit BufferedCsvWriter(ByteSink& sink) : sink_(sink) {}
   bool flush() override {
-    if (!buf_.empty() && !sink_.write(buf_.data(), buf_.size())) {
-      error_ = sink_.error();
-      return false;
-    }
+    const bool ok = writeAndFlush(sink_, buf_.data(), buf_.size(), &error_);
     buf_.clear();
-    if (!sink_.flush()) {
-      error_ = sink_.error();
-      return false;
-    }
-    return true;
+    return ok;
   }
   std::string error() const override { return error_; }
 

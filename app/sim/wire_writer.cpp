@@ -56,16 +56,10 @@ class WireWriter : public OutputWriter {
   }
 
   bool flush() override {
-    if (!buf_.empty() && !sink_.write(reinterpret_cast<const char*>(buf_.data()), buf_.size())) {
-      error_ = sink_.error();
-      return false;
-    }
+    const bool ok =
+        writeAndFlush(sink_, reinterpret_cast<const char*>(buf_.data()), buf_.size(), &error_);
     buf_.clear();
-    if (!sink_.flush()) {
-      error_ = sink_.error();
-      return false;
-    }
-    return true;
+    return ok;
   }
 
   std::string error() const override { return error_; }
