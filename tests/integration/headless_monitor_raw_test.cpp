@@ -67,15 +67,23 @@ TEST(HeadlessMonitorRaw, SimulatorRawTextOverPtyIsDetectedAndFused) {
   std::printf("[headless] monitor on Raw: text:\n%s", r.out.toStdString().c_str());
   ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
   EXPECT_TRUE(r.out.contains(QStringLiteral("format raw-text"))) << r.out.toStdString();
-  // About 100 lines/s for 4 s: each line is one IMU and one magnetometer sample.
+  // About 100 lines/s while the monitor ran: each line is one IMU and one magnetometer sample.
+  // "total: T s, B bytes, N IMU + ..."
   const int at = r.out.indexOf(QStringLiteral("total: "));
   ASSERT_GE(at, 0);
   const QStringList words = r.out.mid(at).split(' ');
   const int imu_at = static_cast<int>(words.indexOf(QStringLiteral("IMU")));
-  ASSERT_GT(imu_at, 0);
+  ASSERT_GT(imu_at, 3);
   const double imu = words[imu_at - 1].toDouble();
+  const double total_s = words[1].toDouble();
+  const double bytes = words[3].toDouble();
   EXPECT_GT(imu, 250.0);
-  EXPECT_LT(imu, 450.0);
+  // On top of that, the lines sins-sim queued in the pty before the monitor opened it: at most
+  // its 3072-byte backlog (app/sim/byte_sink.cpp, kMaxBacklogBytes), all delivered at once. A
+  // slow start-up (ASan, a loaded machine) brings most of it, about 80 lines.
+  ASSERT_GT(imu, 0.0);
+  const double backlog_lines = 3072.0 / (bytes / imu);
+  EXPECT_LT(imu, 100.0 * total_s + backlog_lines + 10.0) << r.out.toStdString();
   EXPECT_TRUE(r.out.contains(QStringLiteral("crc errors 0")));
   // 2 s of static alignment at the nominal 100 Hz times, then an attitude.
   EXPECT_TRUE(r.out.contains(QStringLiteral("roll "))) << r.out.toStdString();

@@ -46,11 +46,12 @@ struct Link {
     return false;
   }
   void startMonitor() {
-    monitor->start(QStringLiteral(SINS_STUDIO_EXE), {"--headless", "monitor", "--port", pty,
-                                                     "--duration", "10", "--record", recording});
+    monitor->start(QStringLiteral(SINS_STUDIO_EXE),
+                   {"--headless", "monitor", "--port", pty, "--duration",
+                    QString::number(10 * testSlowdown()), "--record", recording});
   }
   int finishMonitor() {
-    monitor->waitForFinished(30000);
+    monitor->waitForFinished(static_cast<int>(30000 * testSlowdown()));
     monitor_out = QString::fromLocal8Bit(monitor->readAllStandardOutput());
     monitor_err = QString::fromLocal8Bit(monitor->readAllStandardError());
     sim->waitForFinished(10000);
@@ -69,6 +70,9 @@ TEST(HeadlessMonitor, PtyRecordingThenCalibrateAndFuseWithinBars) {
   // the monitor is not scheduled for ~40 ms, sins-sim drops what the pty cannot hold, the
   // recording has a gap (the monitor reports it as "lost N") and no estimator can be held to
   // the bars. Such a run is retried once, and said so; a second lossy run fails the test.
+  // Under ASan (SINS_TEST_SLOWDOWN) the same data are streamed that many times slower.
+  const QString tumble_speed = QString::number(14 / testSlowdown());
+  const QString chair_speed = QString::number(10 / testSlowdown());
   Link tumble, chair;
   int tumble_exit = -1, chair_exit = -1;
   for (int attempt = 1; attempt <= 2; ++attempt) {
@@ -80,12 +84,13 @@ TEST(HeadlessMonitor, PtyRecordingThenCalibrateAndFuseWithinBars) {
     // A long initial rest, so that the AHRS finds its static alignment window although the
     // monitor connects a moment after the simulator starts streaming.
     // A dense tumble (100 poses, short stops) so that the calibration is accepted.
-    ASSERT_TRUE(tumble.startSim({"--scenario", "calibration-tumble", "--seed", "5", "--duration",
-                                 "125", "--param", "initial_rest_s=8", "--param", "poses=100",
-                                 "--param", "tumble_stop_s=0.1", "--pty", "--realtime", "14"}));
     ASSERT_TRUE(
-        chair.startSim({"--scenario", "chair-circle", "--seed", "6", "--duration", "95", "--param",
-                        "initial_rest_s=8", "--pty", "--realtime", "10", "--truth", chair.truth}));
+        tumble.startSim({"--scenario", "calibration-tumble", "--seed", "5", "--duration", "125",
+                         "--param", "initial_rest_s=8", "--param", "poses=100", "--param",
+                         "tumble_stop_s=0.1", "--pty", "--realtime", tumble_speed}));
+    ASSERT_TRUE(chair.startSim({"--scenario", "chair-circle", "--seed", "6", "--duration", "95",
+                                "--param", "initial_rest_s=8", "--pty", "--realtime", chair_speed,
+                                "--truth", chair.truth}));
     tumble.startMonitor();
     chair.startMonitor();
     tumble_exit = tumble.finishMonitor();

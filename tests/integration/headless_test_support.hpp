@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -139,6 +140,17 @@ inline TrackErrors compareWithTruth(const Csv& track, const Csv& truth) {
   e.attitude_rms_deg =
       e.compared ? std::sqrt(sum_sq / static_cast<double>(e.compared)) * 180.0 / M_PI : 0.0;
   return e;
+}
+
+/// How many times slower the tests that stream over a pty in real time run: SINS_TEST_SLOWDOWN
+/// (default 1; the `asan` test preset sets 4, because a sanitized monitor cannot keep up with a
+/// 2 kHz stream at 10-14x real time on two cores and the device, like a UART, has no flow
+/// control). The simulated data stay the same: real-time factors are divided by it and wall-time
+/// durations multiplied by it, so every assertion holds unchanged.
+inline double testSlowdown() {
+  const char* env = std::getenv("SINS_TEST_SLOWDOWN");
+  const double s = env ? std::strtod(env, nullptr) : 1.0;
+  return s >= 1.0 ? s : 1.0;
 }
 
 inline bool writeText(const QString& path, const QByteArray& text) {
