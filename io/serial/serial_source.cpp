@@ -106,7 +106,11 @@ void SerialSource::onReadyRead() {
   if (!running_)
     return;
   while (port_->bytesAvailable() > 0) {
-    const QByteArray chunk = port_->read(settings_.read_chunk_bytes);
+    // Ask for what is there, not for the cap: read(n) allocates n bytes first. A 64 KiB buffer
+    // per readyRead (a frame or two at 2 kHz) was mmap()ed and unmapped each time under ASan,
+    // and the monitor fell behind a 2 kHz stream (docs/reliability.md, findings).
+    const QByteArray chunk =
+        port_->read(std::min(port_->bytesAvailable(), settings_.read_chunk_bytes));
     if (chunk.isEmpty())
       break;
     since_last_byte_.restart();

@@ -2,6 +2,8 @@
 
 #include <QIODevice>
 
+#include <algorithm>
+
 namespace sins::io {
 
 IoDeviceSource::IoDeviceSource(QIODevice* device, qint64 max_chunk_bytes, QObject* parent)
@@ -44,7 +46,8 @@ void IoDeviceSource::drain() {
   if (!running_ || !device_)
     return;
   while (running_ && device_->bytesAvailable() > 0) {
-    const QByteArray chunk = device_->read(max_chunk_bytes_);
+    // What is there, at most the cap (read(n) allocates n bytes before it reads).
+    const QByteArray chunk = device_->read(std::min(device_->bytesAvailable(), max_chunk_bytes_));
     if (chunk.isEmpty())
       break;
     deliverBytes(chunk);
