@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Sanitizer runs of the test suite (CI phases of packaging/run-reliability.sh; docs/reliability.md).
-#   run-sanitizers.sh asan-build      build the CI's ASan + UBSan executables below (-O1 -g1)
-#   run-sanitizers.sh asan-test       run them
-#   run-sanitizers.sh asan-all-build  build everything with ASan + UBSan
-#   run-sanitizers.sh asan-all-test   the whole ctest suite except the soak run (GUI under Xvfb)
+#   run-sanitizers.sh asan-all-build  build everything with ASan + UBSan (-O1 -g1)   [CI]
+#   run-sanitizers.sh asan-all-test   the whole ctest suite except the soak run: unit, io,
+#                                     headless, io faults, integration (the ASan builds of
+#                                     sins-studio and sins-sim), GUI under Xvfb   [CI]
+#   run-sanitizers.sh asan-build      quicker, by hand: only the five plain-C++/io test
+#                                     executables below and their libraries
+#   run-sanitizers.sh asan-test       run those five
 #   run-sanitizers.sh tsan-build   build only the TSan executables below (and their libraries)
 #   run-sanitizers.sh tsan-test    the io and io fault (reliability) tests under TSan
 #   run-sanitizers.sh asan|tsan    build, then test
@@ -20,9 +23,8 @@ which=${1:?usage: run-sanitizers.sh asan-build|asan-test|asan-all-build|asan-all
 # "TSan and the worker thread").
 tsan_exes=(sins_io_tests sins_reliability_tests)
 
-# The ASan + UBSan executables CI runs: every plain-C++ and io test (core, wire, io, headless,
-# io faults). The GUI and integration tests under ASan are run by hand (asan-all) until they
-# have a green run on record (docs/reliability.md).
+# A quick ASan + UBSan subset for runs by hand: every plain-C++ and io test (core, wire, io,
+# headless, io faults). CI runs the whole suite (asan-all-build, asan-all-test).
 asan_exes=(sins_core_tests sins_wire_tests sins_io_tests sins_headless_tests sins_reliability_tests)
 
 asan_env() {
@@ -47,6 +49,7 @@ asan_all_build() {
 }
 asan_all_test() {
   asan_env
+  # The asan test preset also sets SINS_TEST_SLOWDOWN (tests/integration/headless_test_support.hpp).
   ctest --preset asan -LE soak
 }
 # run_exes PRESET EXE...: each GoogleTest executable of build/PRESET/tests; all must pass.
