@@ -140,6 +140,7 @@ QJsonObject pipelineCountersJson(const pipeline::FusionPipeline& p) {
   o[QStringLiteral("mag_rejected_innovation")] = n(a.mag_rejected_innovation);
   o[QStringLiteral("mag_stale")] = n(a.mag_stale);
   o[QStringLiteral("rest_samples")] = n(a.rest_samples);
+  o[QStringLiteral("rest_bias_rejected")] = n(a.rest_bias_rejected);
   return o;
 }
 

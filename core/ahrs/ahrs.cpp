@@ -407,7 +407,15 @@ void Ahrs::stepMekf(const ImuSample& imu, double dt, AhrsOutput& out) {
   const double dt_var = std::max(dt, 1e-4);
   if (s.at_rest) {
     const double nd = params_.rest_gyro_noise_density_rad_s_rthz;
-    mekfUpdateRestBias(s.mekf, imu.gyro_body_rad_s, nd * nd / dt_var);
+    const double var = nd * nd / dt_var;
+    // Innovation test: a sample that is not consistent with "the rate is the bias" is motion the
+    // lagging detector has not seen yet, not a bias measurement.
+    const double k = params_.rest_bias_gate_sigma;
+    const double gate2 = k * k * (var + s.mekf.P.diagonal().tail<3>().maxCoeff());
+    if (k <= 0.0 || (imu.gyro_body_rad_s - s.mekf.bias_rad_s).squaredNorm() <= gate2)
+      mekfUpdateRestBias(s.mekf, imu.gyro_body_rad_s, var);
+    else
+      ++s.counters.rest_bias_rejected;
   }
   Eigen::Vector3d mag_body = Eigen::Vector3d::Zero();
   double mag_dt = 0.0;

@@ -43,6 +43,7 @@ struct AhrsCounters {
   std::uint64_t mag_bad_input = 0;
   std::uint64_t mag_stale = 0;
   std::uint64_t rest_samples = 0;
+  std::uint64_t rest_bias_rejected = 0;  ///< rest samples kept out of the bias (innovation test)
 };
 
 struct AhrsOutput {

@@ -99,6 +99,11 @@ struct AhrsParams {
   double mag_heading_noise_rad_rts = 2.7 * kDegToRad;
   /// Gyro white noise at rest for the bias pseudo-measurement, rad/s/sqrt(Hz).
   double rest_gyro_noise_density_rad_s_rthz = 0.05 * kDegToRad;
+  /// A rest sample is used for the bias only if |gyro - bias| is within this many sigma (sample
+  /// noise and bias uncertainty): the rest detector's low-pass lags a motion onset, and the first
+  /// samples of a turn taken as "bias" moved it by 0.12 deg/s on the simulated tumble (seed 2). 0
+  /// disables the test.
+  double rest_bias_gate_sigma = 3.0;
   /// Attitude uncertainty after a static alignment, rad (x10 after an alignment timeout).
   double mekf_initial_tilt_std_rad = 1.0 * kDegToRad;
   double mekf_initial_heading_std_rad = 3.0 * kDegToRad;

@@ -33,6 +33,7 @@ bool sameAhrsParams(const ahrs::AhrsParams& a, const ahrs::AhrsParams& b) {
          a.acc_dynamic_scale_m_s2 == b.acc_dynamic_scale_m_s2 &&
          a.mag_heading_noise_rad_rts == b.mag_heading_noise_rad_rts &&
          a.rest_gyro_noise_density_rad_s_rthz == b.rest_gyro_noise_density_rad_s_rthz &&
+         a.rest_bias_gate_sigma == b.rest_bias_gate_sigma &&
          a.mekf_initial_tilt_std_rad == b.mekf_initial_tilt_std_rad &&
          a.mekf_initial_heading_std_rad == b.mekf_initial_heading_std_rad &&
          a.mekf_initial_bias_std_rad_s == b.mekf_initial_bias_std_rad_s &&
