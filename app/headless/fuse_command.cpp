@@ -74,6 +74,10 @@ int runFuse(const QStringList& args) {
       QStringLiteral("DEG"), QStringLiteral("0"));
   const QCommandLineOption no_gates(QStringLiteral("no-gates"),
                                     QStringLiteral("Use every accelerometer/magnetometer sample."));
+  const QCommandLineOption no_acc_suspension(
+      QStringLiteral("no-acc-suspension"),
+      QStringLiteral("mekf: keep the accelerometer as the gravity reference while the dead\n"
+                     "reckoning reports a push (default: suspended until the next stop)."));
   const QCommandLineOption no_mag(QStringLiteral("no-mag"),
                                   QStringLiteral("Ignore the magnetometer (6-D AHRS)."));
   const QCommandLineOption out({QStringLiteral("o"), QStringLiteral("out")},
@@ -85,13 +89,14 @@ int runFuse(const QStringList& args) {
                                  QStringLiteral("Print nothing on success."));
   const SensorInputOptions input_options;
   input_options.addTo(parser);
-  parser.addOptions({calibration, mode, frame, profile, tuning, declination, no_gates, no_mag, out,
-                     summary, quiet});
+  parser.addOptions({calibration, mode, frame, profile, tuning, declination, no_gates,
+                     no_acc_suspension, no_mag, out, summary, quiet});
   if (const auto code = parseCommandLine(
           parser, args, kCommand,
           QStringLiteral(
               "--input FILE [--calibration cal.json] [--mode seed|mekf] "
               "[--frame initial|enu|ned] [--profile NAME|FILE] [--tuning FILE] [--no-gates] "
+              "[--no-acc-suspension] "
               "[--out track.csv] [--summary summary.json]")))
     return *code;
   if (!input_options.hasInput(parser))
@@ -116,6 +121,7 @@ int runFuse(const QStringList& args) {
   params.ahrs.declination_rad = decl_deg * kDegToRad;
   params.ahrs.use_magnetometer = !parser.isSet(no_mag);
   params.gates_enabled = !parser.isSet(no_gates);
+  params.suspend_acc_while_moving = !parser.isSet(no_acc_suspension);
   const dr::ProfileResult prof = loadProfile(parser.value(profile));
   if (!prof.ok)
     return fail(kCommand, prof.error);

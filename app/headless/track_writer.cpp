@@ -130,6 +130,9 @@ QJsonObject pipelineCountersJson(const pipeline::FusionPipeline& p) {
   o[QStringLiteral("dr_samples")] = n(c.dr_samples);
   o[QStringLiteral("dr_rejected")] = n(c.dr_rejected);
   o[QStringLiteral("zupt_samples")] = n(c.zupt_samples);
+  o[QStringLiteral("acc_suspended")] = n(c.acc_suspended);
+  o[QStringLiteral("acc_off_platform")] = n(c.acc_off_platform);
+  o[QStringLiteral("acc_suspension_expired")] = n(c.acc_suspension_expired);
   o[QStringLiteral("imu_gaps")] = n(a.imu_gaps);
   o[QStringLiteral("acc_used")] = n(a.acc_used);
   o[QStringLiteral("acc_rejected")] = n(a.acc_rejected);
@@ -149,6 +152,8 @@ QJsonObject pipelineSettingsJson(const pipeline::PipelineParams& p, const std::s
   o[QStringLiteral("mode")] = QString::fromUtf8(ahrs::toString(p.ahrs.mode));
   o[QStringLiteral("frame")] = QString::fromUtf8(ahrs::toString(p.ahrs.frame));
   o[QStringLiteral("gates")] = p.gates_enabled && p.ahrs.gates_enabled;
+  o[QStringLiteral("acc_suspension")] =
+      p.suspend_acc_while_moving && p.ahrs.mode == ahrs::AhrsMode::kMekf;
   o[QStringLiteral("declination_deg")] = p.ahrs.declination_rad * kRadToDeg;
   o[QStringLiteral("dr_profile")] = QString::fromStdString(profile);
   o[QStringLiteral("mag_calibration")] = p.mag_calibration.has_value();

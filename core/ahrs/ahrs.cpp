@@ -54,6 +54,8 @@ const char* toString(GateDecision d) {
       return "rejected: heading disagrees with the gyro";
     case GateDecision::kUnusedNoAcc:
       return "unused: accelerometer rejected (seed)";
+    case GateDecision::kSuspendedMotion:
+      return "suspended: the body accelerates (dead reckoning between stops)";
   }
   return "?";
 }
@@ -227,7 +229,11 @@ void Ahrs::align(bool at_rest) {
   s.mekf.P.block<3, 3>(3, 3) = Eigen::Matrix3d::Identity() * b_std * b_std;
 }
 
-GateDecision Ahrs::accGate(const ImuSample& imu) {
+GateDecision Ahrs::accGate(const ImuSample& imu, bool accelerating) {
+  if (accelerating) {
+    ++state_.counters.acc_suspended;
+    return GateDecision::kSuspendedMotion;
+  }
   const double dev = std::abs(imu.acc_body_m_s2.norm() - state_.gravity_ref_m_s2);
   GateDecision d = GateDecision::kUsed;
   if (params_.gates_enabled) {
@@ -289,7 +295,7 @@ GateDecision Ahrs::magGate(const ImuSample& imu, const Eigen::Vector3d& omega,
   return d;
 }
 
-AhrsOutput Ahrs::updateImu(const ImuSample& imu) {
+AhrsOutput Ahrs::updateImu(const ImuSample& imu, bool accelerating) {
   AhrsState& s = state_;
   AhrsOutput out = s.last_output;
   out.t_s = imu.t_s;
@@ -333,9 +339,9 @@ AhrsOutput Ahrs::updateImu(const ImuSample& imu) {
   }
   if (s.aligned && out.aligned && s.have_last_imu) {
     if (params_.mode == AhrsMode::kSeed)
-      stepSeed(imu, dt, out);
+      stepSeed(imu, dt, accelerating, out);
     else
-      stepMekf(imu, dt, out);
+      stepMekf(imu, dt, accelerating, out);
   }
   if (s.aligned && !out.aligned)
     out.aligned = true;  // the cycle that completed the alignment outputs q0
@@ -352,7 +358,7 @@ AhrsOutput Ahrs::updateImu(const ImuSample& imu) {
   return out;
 }
 
-void Ahrs::stepSeed(const ImuSample& imu, double dt, AhrsOutput& out) {
+void Ahrs::stepSeed(const ImuSample& imu, double dt, bool accelerating, AhrsOutput& out) {
   AhrsState& s = state_;
   if (dt > 0.0)
     seedPredict(s.seed, dt);
@@ -360,7 +366,7 @@ void Ahrs::stepSeed(const ImuSample& imu, double dt, AhrsOutput& out) {
   const Eigen::Vector3d omega = imu.gyro_body_rad_s - s.seed_gyro_bias_rad_s;
   Eigen::Vector3d mag_body = Eigen::Vector3d::Zero();
   double mag_dt = 0.0;
-  out.acc_gate = accGate(imu);
+  out.acc_gate = accGate(imu, accelerating);
   out.mag_gate = magGate(imu, omega, q_pred, mag_body, mag_dt);
   out.acc_used = out.acc_gate == GateDecision::kUsed;
   // Fig. 6: without a valid accelerometer the seed filter propagates the gyro only.
@@ -395,7 +401,7 @@ void Ahrs::stepSeed(const ImuSample& imu, double dt, AhrsOutput& out) {
   out.p_diag = s.seed.P.diagonal();
 }
 
-void Ahrs::stepMekf(const ImuSample& imu, double dt, AhrsOutput& out) {
+void Ahrs::stepMekf(const ImuSample& imu, double dt, bool accelerating, AhrsOutput& out) {
   AhrsState& s = state_;
   const Eigen::Vector3d omega = imu.gyro_body_rad_s - s.mekf.bias_rad_s;
   if (dt > 0.0) {
@@ -419,7 +425,7 @@ void Ahrs::stepMekf(const ImuSample& imu, double dt, AhrsOutput& out) {
   }
   Eigen::Vector3d mag_body = Eigen::Vector3d::Zero();
   double mag_dt = 0.0;
-  out.acc_gate = accGate(imu);
+  out.acc_gate = accGate(imu, accelerating);
   out.mag_gate = magGate(imu, omega, s.mekf.q_nav_body, mag_body, mag_dt);
   out.acc_used = out.acc_gate == GateDecision::kUsed;
   if (out.acc_used) {

@@ -70,7 +70,10 @@ class Ahrs {
   /// One IMU cycle. Bad input (NaN/Inf, zero acceleration, non-increasing time, a magnitude no
   /// sensor produces: > 100 rad/s or > 2000 m/s^2) is skipped and reported with input_ok = false;
   /// the state is then unchanged.
-  AhrsOutput updateImu(const ImuSample& imu);
+  /// accelerating: the caller knows the body is accelerating (e.g. the dead reckoning says it is
+  /// being pushed), so the accelerometer is not a gravity reference this cycle: the cycle runs
+  /// on the gyro (and magnetometer) and reports acc_gate = kSuspendedMotion.
+  AhrsOutput updateImu(const ImuSample& imu, bool accelerating = false);
   /// Queues a magnetometer sample (already calibrated, body frame, uT). Returns false (and counts
   /// it) for NaN/Inf, a zero vector or a component beyond 1e5 uT.
   bool updateMag(const MagSample& mag);
@@ -84,13 +87,13 @@ class Ahrs {
   void updateRestDetector(const ImuSample& imu, double dt_s);
   void tryAlign(const ImuSample& imu);
   void align(bool at_rest);
-  GateDecision accGate(const ImuSample& imu);
+  GateDecision accGate(const ImuSample& imu, bool accelerating);
   /// Takes the queued magnetometer sample if it is due; fills mag_body (rotated to t_imu).
   /// q_nav_body (the current estimate) gives the up direction for the dip test.
   GateDecision magGate(const ImuSample& imu, const Eigen::Vector3d& omega_rad_s,
                        const Quat& q_nav_body, Eigen::Vector3d& mag_body, double& mag_dt_s);
-  void stepSeed(const ImuSample& imu, double dt_s, AhrsOutput& out);
-  void stepMekf(const ImuSample& imu, double dt_s, AhrsOutput& out);
+  void stepSeed(const ImuSample& imu, double dt_s, bool accelerating, AhrsOutput& out);
+  void stepMekf(const ImuSample& imu, double dt_s, bool accelerating, AhrsOutput& out);
   void fillAttitude(AhrsOutput& out) const;
 
   AhrsParams params_;

@@ -22,6 +22,9 @@ enum class GateDecision : std::uint8_t {
   kStale,               ///< magnetometer sample too old at the next IMU step
   kRejectedInnovation,  ///< mekf: heading disagrees with the gyro-propagated heading
   kUnusedNoAcc,         ///< seed: magnetometer valid, but unused while the accelerometer is not
+  /// Accelerometer: the caller reported the body accelerating (the pipeline, while the dead
+  /// reckoning is between stops on a level platform), so gravity was not observed this cycle.
+  kSuspendedMotion,
 };
 
 const char* toString(GateDecision decision);
@@ -33,7 +36,8 @@ struct AhrsCounters {
   std::uint64_t imu_bad_input = 0;  ///< NaN/Inf or non-increasing time: sample skipped
   std::uint64_t imu_gaps = 0;       ///< steps longer than max_imu_gap_s (not integrated)
   std::uint64_t acc_used = 0;
-  std::uint64_t acc_rejected = 0;  ///< norm or hold-off
+  std::uint64_t acc_rejected = 0;   ///< norm or hold-off
+  std::uint64_t acc_suspended = 0;  ///< not used: the caller reported motion (kSuspendedMotion)
   std::uint64_t mag_used = 0;
   std::uint64_t mag_rejected_norm = 0;
   std::uint64_t mag_rejected_dip = 0;

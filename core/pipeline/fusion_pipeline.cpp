@@ -1,5 +1,8 @@
 #include "core/pipeline/fusion_pipeline.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/dr/profile.hpp"
 
 namespace sins::pipeline {
@@ -65,17 +68,62 @@ void FusionPipeline::startDr(const ahrs::AhrsOutput& aligned_output) {
   C_ref_nav_body_ = aligned_output.C_nav_body;
   dr_.setInitialSpecificForce(acc_nav0_m_s2_, C_ref_nav_body_);
   dr_started_ = true;
+  level_ = false;  // the level-platform test starts at the next sample
+  suspended_ = false;
+}
+
+bool FusionPipeline::onLevelPlatform(const ImuSample& imu) {
+  const double dt_s = imu.t_s - last_imu_t_s_;
+  last_imu_t_s_ = imu.t_s;
+  const Eigen::Vector3d& up_nav = ahrs_.state().up_nav;
+  // Rate about horizontal navigation axes: what tilts the body (yaw turns do not).
+  const Eigen::Vector3d rate_nav = last_C_nav_body_ * (imu.gyro_body_rad_s - last_gyro_bias_rad_s_);
+  const double tilt_rate_rad_s = (rate_nav - rate_nav.dot(up_nav) * up_nav).norm();
+  if (!(dt_s > 0.0) || dt_s > params_.ahrs.max_imu_gap_s || !std::isfinite(tilt_rate_rad_s)) {
+    level_ = false;  // a gap or a bad sample: start the test again
+    tilt_rate_lp_rad_s_ = std::isfinite(tilt_rate_rad_s) ? tilt_rate_rad_s : 0.0;
+    return false;
+  }
+  const double alpha = dt_s / (params_.platform_tilt_rate_tau_s + dt_s);
+  tilt_rate_lp_rad_s_ += alpha * (tilt_rate_rad_s - tilt_rate_lp_rad_s_);
+  const Eigen::Vector3d up_body = last_C_nav_body_.transpose() * up_nav;
+  const Eigen::Vector3d up_body_aligned = C_ref_nav_body_.transpose() * up_nav;
+  const double tilt_rad = std::acos(std::clamp(up_body.dot(up_body_aligned), -1.0, 1.0));
+  const bool level = tilt_rad <= params_.platform_max_tilt_rad &&
+                     tilt_rate_lp_rad_s_ <= params_.platform_max_tilt_rate_rad_s;
+  if (level && !level_)
+    level_since_s_ = imu.t_s;
+  level_ = level;
+  return level && imu.t_s - level_since_s_ >= params_.platform_holdoff_s;
+}
+
+bool FusionPipeline::suspendAccelerometer(const ImuSample& imu) {
+  if (!params_.suspend_acc_while_moving || params_.ahrs.mode != ahrs::AhrsMode::kMekf ||
+      !dr_started_)
+    return false;
+  const bool level = onLevelPlatform(imu);  // updated every sample, moving or not
+  const bool moving = !last_dr_.zupt;
+  bool suspend = moving && level;
+  if (moving && !level)
+    ++counters_.acc_off_platform;
+  if (suspend && !suspended_)
+    suspended_since_s_ = imu.t_s;
+  if (suspend && imu.t_s - suspended_since_s_ > params_.max_acc_suspension_s) {
+    ++counters_.acc_suspension_expired;
+    return false;  // suspended_ stays true: the accelerometer stays in until the next stop
+  }
+  suspended_ = suspend;
+  if (suspend)
+    ++counters_.acc_suspended;
+  return suspend;
 }
 
 FusionSample FusionPipeline::processImu(const ImuSample& imu) {
   ++counters_.imu_samples;
   FusionSample out;
   out.t_s = imu.t_s;
-  ImuSample for_ahrs = imu;
-  if (params_.compensate_acceleration && params_.ahrs.mode == ahrs::AhrsMode::kMekf &&
-      dr_started_ && !last_dr_.zupt && last_dr_.acc_nav_corrected_m_s2.allFinite())
-    for_ahrs.acc_body_m_s2 -= last_C_nav_body_.transpose() * last_dr_.acc_nav_corrected_m_s2;
-  out.ahrs = ahrs_.updateImu(for_ahrs);
+  out.acc_suspended = suspendAccelerometer(imu);
+  out.ahrs = ahrs_.updateImu(imu, out.acc_suspended);
   if (!out.ahrs.input_ok) {
     ++counters_.imu_rejected;
     out.dr = last_dr_;
@@ -84,6 +132,7 @@ FusionSample FusionPipeline::processImu(const ImuSample& imu) {
     return out;
   }
   last_C_nav_body_ = out.ahrs.C_nav_body;
+  last_gyro_bias_rad_s_ = out.ahrs.gyro_bias_rad_s;
   if (out.ahrs.aligned && !dr_started_)
     startDr(out.ahrs);
   out.dr_active = dr_started_;

@@ -8,8 +8,8 @@
 // direction; ENU/NED: +z/-z), with the alignment attitude as the bias model's reference. So the
 // DR stays inactive until the AHRS is aligned, then starts at zero position and velocity.
 // The DR gets the gyro rate minus the AHRS bias estimate (its detectors want a bias-free rate);
-// the AHRS gets the accelerometer minus the DR's kinematic acceleration while moving (see
-// compensate_acceleration).
+// while the DR says the body is being pushed on a level platform, the AHRS does not take the
+// accelerometer as its gravity reference (see suspend_acc_while_moving).
 //
 // Plain C++ (core), no Qt; no exceptions for bad input: bad samples are counted and skipped.
 #include <cstdint>
@@ -32,14 +32,32 @@ struct PipelineParams {
   /// false (--no-gates): accept every accelerometer and magnetometer sample (overrides
   /// ahrs.gates_enabled).
   bool gates_enabled = true;
-  /// While the dead reckoning says the body moves (no ZUPT), the AHRS gets the accelerometer
-  /// minus the DR's kinematic acceleration of the previous sample (C_b^n^T a_n, corrected), so a
-  /// push does not tilt its gravity reference (the |a| gate cannot see a horizontal 0.8 m/s^2:
-  /// | |a| - g | is only 0.03 m/s^2, yet the direction is off by 4.7 deg). At rest nothing is
-  /// subtracted. false: the AHRS sees the raw accelerometer. mekf only: the seed filter's
-  /// Gauss-Newton observation follows each accelerometer sample almost fully, which makes this
-  /// loop unstable (11.9 deg RMS on the chair circle), so the seed always gets the raw one.
-  bool compensate_acceleration = true;
+  /// mekf: while the dead reckoning says the body is moving (no ZUPT) on a level platform (see
+  /// below), the AHRS does not observe gravity (gyro + magnetometer only) until the next stop.
+  /// A push tilts an accelerometer-referenced AHRS: the |a| gate cannot see a horizontal
+  /// 0.8 m/s^2 (| |a| - g | is only 0.03 m/s^2, yet the direction is off by 4.7 deg). Suspending
+  /// is open loop: between stops the tilt drifts only with the residual gyro bias. (Subtracting
+  /// the DR acceleration instead closes a loop of gain 1: an AHRS tilt error e shows in the DR
+  /// acceleration as g*e and is subtracted again, so the tilt integrates every DR acceleration
+  /// error until the next stop; on chair-circle seed 8 that ran to 34.8 m of track error.)
+  /// false: the AHRS sees the raw accelerometer (its own |a| gate and dynamic weighting only).
+  /// The seed filter always gets the raw accelerometer (the article's loose coupling).
+  bool suspend_acc_while_moving = true;
+  /// Longest suspension, s: a body that never stops (or a DR that misses its stops) gets the
+  /// accelerometer back after this, so the tilt cannot drift without bound.
+  double max_acc_suspension_s = 10.0;
+  /// The platform test: a body tilted from its aligned attitude, or turning about a horizontal
+  /// axis, is being handled (a calibration tumble, a hand), not riding a floor; there the DR's
+  /// planar model does not hold, its "moving" is mostly the AHRS's own tilt error, and the
+  /// accelerometer is used as it comes (for a hold-off afterwards too).
+  /// Body tilt from the attitude at alignment above which the body is off the platform, rad.
+  double platform_max_tilt_rad = 15.0 * kDegToRad;
+  /// Rate about horizontal navigation axes (low-passed) above which it is off the platform, rad/s.
+  double platform_max_tilt_rate_rad_s = 10.0 * kDegToRad;
+  /// Time constant of that rate's first-order low-pass, s.
+  double platform_tilt_rate_tau_s = 0.2;
+  /// Time both tests must hold again before the platform test passes again, s.
+  double platform_holdoff_s = 1.0;
 };
 
 /// One pipeline step, one per IMU sample (values only, copyable).
@@ -48,16 +66,25 @@ struct FusionSample {
   ahrs::AhrsOutput ahrs;       ///< q_nav_body, C_nav_body, euler, bias, gates...
   dr::DeadReckoningOutput dr;  ///< acc_nav raw/corrected, baseline, vel, pos, zupt...
   bool dr_active = false;      ///< false until the AHRS is aligned (dr then holds zeros)
+  /// The AHRS did not observe gravity this cycle (see suspend_acc_while_moving).
+  bool acc_suspended = false;
 };
 
 struct PipelineCounters {
-  std::uint64_t imu_samples = 0;        ///< IMU samples given to processImu
-  std::uint64_t mag_samples = 0;        ///< magnetometer samples given to processMag
-  std::uint64_t imu_rejected = 0;       ///< rejected by the AHRS (NaN/Inf, time not increasing)
-  std::uint64_t mag_rejected = 0;       ///< NaN/Inf or zero (raw or after calibration)
-  std::uint64_t dr_samples = 0;         ///< samples integrated by the dead reckoning
-  std::uint64_t dr_rejected = 0;        ///< rejected by the dead reckoning (see its InputStatus)
-  std::uint64_t zupt_samples = 0;       ///< samples with the velocity forced to zero
+  std::uint64_t imu_samples = 0;   ///< IMU samples given to processImu
+  std::uint64_t mag_samples = 0;   ///< magnetometer samples given to processMag
+  std::uint64_t imu_rejected = 0;  ///< rejected by the AHRS (NaN/Inf, time not increasing)
+  std::uint64_t mag_rejected = 0;  ///< NaN/Inf or zero (raw or after calibration)
+  std::uint64_t dr_samples = 0;    ///< samples integrated by the dead reckoning
+  std::uint64_t dr_rejected = 0;   ///< rejected by the dead reckoning (see its InputStatus)
+  std::uint64_t zupt_samples = 0;  ///< samples with the velocity forced to zero
+  /// Moving samples whose accelerometer was suspended (suspend_acc_while_moving).
+  std::uint64_t acc_suspended = 0;
+  /// Moving samples (no ZUPT) whose accelerometer was used because the body was tilted or turning
+  /// about a horizontal axis (or within the hold-off after it).
+  std::uint64_t acc_off_platform = 0;
+  /// Moving samples whose accelerometer was used because the suspension reached its limit.
+  std::uint64_t acc_suspension_expired = 0;
   std::uint64_t reinitialisations = 0;  ///< reinitialise() calls and frame-changing setParams
   std::uint64_t track_resets = 0;       ///< resetTrack() calls
 };
@@ -94,6 +121,11 @@ class FusionPipeline {
   static ahrs::AhrsParams effectiveAhrsParams(const PipelineParams& p);
   static dr::DeadReckoningParams effectiveDrParams(const PipelineParams& p);
   void startDr(const ahrs::AhrsOutput& aligned_output);
+  /// Updates the level-platform test with the previous attitude and this gyro sample; true
+  /// once it has held for the hold-off.
+  bool onLevelPlatform(const ImuSample& imu);
+  /// True if this cycle's accelerometer is suspended (suspend_acc_while_moving).
+  bool suspendAccelerometer(const ImuSample& imu);
 
   PipelineParams params_;
   ahrs::Ahrs ahrs_;
@@ -102,7 +134,14 @@ class FusionPipeline {
   Eigen::Vector3d acc_nav0_m_s2_ = Eigen::Vector3d::Zero();  ///< a_n0 given to the DR
   Eigen::Matrix3d C_ref_nav_body_ = Eigen::Matrix3d::Identity();
   dr::DeadReckoningOutput last_dr_;  ///< repeated for IMU samples the AHRS rejects
-  Eigen::Matrix3d last_C_nav_body_ = Eigen::Matrix3d::Identity();  ///< AHRS, previous sample
+  Eigen::Matrix3d last_C_nav_body_ = Eigen::Matrix3d::Identity();   ///< AHRS, previous sample
+  Eigen::Vector3d last_gyro_bias_rad_s_ = Eigen::Vector3d::Zero();  ///< AHRS, previous sample
+  double tilt_rate_lp_rad_s_ = 0.0;  ///< low-passed rate about horizontal nav axes
+  double level_since_s_ = 0.0;       ///< time the level-platform test last started to hold
+  bool level_ = false;               ///< the level-platform test held at the previous sample
+  bool suspended_ = false;           ///< the accelerometer was suspended at the previous sample
+  double suspended_since_s_ = 0.0;   ///< start of the current suspension
+  double last_imu_t_s_ = 0.0;
   PipelineCounters counters_;
 };
 

@@ -2,7 +2,9 @@
 // calibration applied to the magnetometer, bad input counted.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/dr/profile.hpp"
@@ -42,6 +44,21 @@ FusionSample runStill(FusionPipeline& p, double t0, double t1) {
     s = p.processImu(still(t));
   }
   return s;
+}
+
+/// Pushed along body x with a sin^2 bump of `peak` m/s^2 over [t0, t0 + duration) (never constant,
+/// so the "acceleration unchanged" rule does not call it a stop), still otherwise.
+ImuSample bumpPush(double t_s, double t0, double duration, double peak) {
+  const double u = (t_s - t0) / duration;
+  if (u < 0.0 || u >= 1.0)
+    return still(t_s);
+  const double s = std::sin(kPi * u);
+  return pushed(t_s, peak * s * s);
+}
+
+/// Tilt (rad) of the AHRS attitude from level: the body is level in these runs.
+double tiltRad(const FusionSample& s) {
+  return std::acos(std::clamp(s.ahrs.C_nav_body(2, 2), -1.0, 1.0));
 }
 
 PipelineParams enuParams() {
@@ -184,6 +201,98 @@ TEST(PipelineControl, BadInputCountedNotCrashing) {
   const FusionSample ok = p.processImu(still(3.0 + kDt));
   EXPECT_TRUE(ok.ahrs.input_ok);
   EXPECT_TRUE(ok.dr.pos_nav_m.allFinite());
+}
+
+TEST(PipelineControl, PushSuspendsTheAccelerometerSoTheTiltStaysLevel) {
+  // A 0.8 m/s^2 push over 3 s on a level floor: | |a| - g | <= 0.033 m/s^2 passes the AHRS's
+  // norm gate, yet the direction is off by up to 4.7 deg.
+  for (const bool suspend : {true, false}) {
+    auto params = enuParams();
+    params.suspend_acc_while_moving = suspend;
+    FusionPipeline p(params);
+    runStill(p, 0.0, 3.0);
+    double max_tilt_rad = 0.0;
+    std::uint64_t suspended_cycles = 0;
+    for (double t = 3.0; t < 6.0; t += kDt) {
+      p.processMag(mag(t, kField));
+      const FusionSample s = p.processImu(bumpPush(t, 3.0, 3.0, 0.8));
+      max_tilt_rad = std::max(max_tilt_rad, tiltRad(s));
+      if (s.acc_suspended) {
+        EXPECT_EQ(s.ahrs.acc_gate, ahrs::GateDecision::kSuspendedMotion);
+        ++suspended_cycles;
+      }
+    }
+    if (suspend) {
+      EXPECT_GT(suspended_cycles, 0.8 * 3.0 / kDt);  // from the DR's first moving sample on
+      EXPECT_EQ(p.counters().acc_suspended, suspended_cycles);
+      EXPECT_EQ(p.ahrs().counters().acc_suspended, suspended_cycles);
+      EXPECT_LT(max_tilt_rad, 0.05 * kDegToRad);
+      std::printf("[pipeline] push, suspended %llu cycles, max tilt %.4f deg\n",
+                  (unsigned long long)suspended_cycles, max_tilt_rad / kDegToRad);
+    } else {
+      EXPECT_EQ(suspended_cycles, 0u);
+      EXPECT_EQ(p.counters().acc_suspended, 0u);
+      EXPECT_GT(max_tilt_rad, 0.5 * kDegToRad);  // what the suspension prevents
+      std::printf("[pipeline] push, not suspended, max tilt %.4f deg\n", max_tilt_rad / kDegToRad);
+    }
+    EXPECT_GT(p.deadReckoning().state().distance_m, 0.5);
+  }
+}
+
+TEST(PipelineControl, SuspensionEndsAtItsLimit) {
+  auto params = enuParams();
+  params.max_acc_suspension_s = 0.5;
+  FusionPipeline p(params);
+  runStill(p, 0.0, 3.0);
+  FusionSample s;
+  for (double t = 3.0; t < 5.0; t += kDt) {
+    p.processMag(mag(t, kField));
+    s = p.processImu(bumpPush(t, 3.0, 3.0, 0.8));
+  }
+  EXPECT_FALSE(s.acc_suspended);  // still moving, but suspended for longer than 0.5 s
+  EXPECT_EQ(s.ahrs.acc_gate, ahrs::GateDecision::kUsed);
+  EXPECT_GT(p.counters().acc_suspension_expired, 0u);
+  EXPECT_LE(p.counters().acc_suspended * kDt, 0.5 + 2 * kDt);
+}
+
+/// Suspended cycles while, after alignment, the body rolls 40 deg about x at 20 deg/s while
+/// moved along x (a hand turning it), then holds still, tilted.
+std::uint64_t suspendedCyclesWhileRolling(const PipelineParams& params) {
+  FusionPipeline p(params);
+  runStill(p, 0.0, 3.0);
+  const double rate = 20.0 * kDegToRad;
+  double roll = 0.0;
+  std::uint64_t suspended = 0;
+  for (double t = 3.0; t < 8.0; t += kDt) {
+    ImuSample imu = still(t);
+    if (t < 5.0) {
+      imu.gyro_body_rad_s.x() = rate;
+      roll = rate * (t - 3.0);
+    }
+    const Eigen::Matrix3d C_world_body =
+        Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    // The hand also moves the sensor: a sin^2 bump of 0.5 m/s^2 along x during the roll.
+    const double bump = t < 5.0 ? std::pow(std::sin(kPi * (t - 3.0) / 2.0), 2) : 0.0;
+    const Eigen::Vector3d specific_force_world(0.5 * bump, 0.0, kStandardGravity_m_s2);
+    imu.acc_body_m_s2 = C_world_body.transpose() * specific_force_world;
+    p.processMag(mag(t, C_world_body.transpose() * kField));
+    const FusionSample s = p.processImu(imu);
+    if (s.acc_suspended)
+      ++suspended;
+    EXPECT_NEAR(s.ahrs.euler.roll_rad, roll, 3.0 * kDegToRad) << t;
+  }
+  EXPECT_EQ(p.ahrs().counters().acc_suspended, suspended);
+  return suspended;
+}
+
+TEST(PipelineControl, TurningAboutAHorizontalAxisIsOffThePlatform) {
+  // The DR calls the roll motion (its acceleration is the AHRS's tilt error), but the
+  // accelerometer stays in use during the roll, while tilted and for the hold-off after.
+  EXPECT_EQ(suspendedCyclesWhileRolling(enuParams()), 0u);
+  auto no_platform_test = enuParams();
+  no_platform_test.platform_max_tilt_rad = kPi;
+  no_platform_test.platform_max_tilt_rate_rad_s = 1e9;
+  EXPECT_GT(suspendedCyclesWhileRolling(no_platform_test), 0u);  // what the test prevents
 }
 
 }  // namespace

@@ -16,6 +16,8 @@ const char* gateStateText(GateState state) {
       return "rejected: innovation";
     case GateState::kRejectedRecovering:
       return "held off: recovering";
+    case GateState::kSuspendedMotion:
+      return "suspended: pushed";
   }
   return "unknown";
 }

@@ -18,6 +18,7 @@ enum class GateState : std::uint8_t {
   kRejectedDip,         ///< magnetic dip angle outside the tolerance
   kRejectedInnovation,  ///< innovation larger than the gate
   kRejectedRecovering,  ///< held off while recovering after a long rejection
+  kSuspendedMotion,     ///< accelerometer: not used while the dead reckoning reports a push
 };
 
 /// Which rule of the zero-velocity detector fired (none when moving).

@@ -22,6 +22,8 @@ QColor colourOf(GateState state) {
       return palette::innovation();
     case GateState::kRejectedRecovering:
       return palette::recovering();
+    case GateState::kSuspendedMotion:
+      return palette::suspended();
     case GateState::kNotAvailable:
       break;
   }
@@ -31,7 +33,8 @@ QColor colourOf(GateState state) {
 QString legendHtml() {
   QStringList items;
   for (GateState s : {GateState::kUsed, GateState::kRejectedMagnitude, GateState::kRejectedDip,
-                      GateState::kRejectedInnovation, GateState::kRejectedRecovering})
+                      GateState::kRejectedInnovation, GateState::kRejectedRecovering,
+                      GateState::kSuspendedMotion})
     items << QStringLiteral("<span style='color:%1'>■</span>&nbsp;%2")
                  .arg(colourOf(s).name(), QString::fromUtf8(gateStateText(s)));
   items << QStringLiteral("<span style='color:%1'>■</span>&nbsp;ZUPT").arg(palette::zupt().name());

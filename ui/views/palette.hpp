@@ -37,5 +37,8 @@ inline QColor innovation() {
 inline QColor recovering() {
   return QColor(0x9e, 0x9e, 0x9e);
 }
+inline QColor suspended() {
+  return QColor(0x5c, 0x6b, 0xc0);
+}
 
 }  // namespace sins::ui::palette

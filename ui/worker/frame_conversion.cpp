@@ -91,6 +91,8 @@ GateState toGateState(ahrs::GateDecision d) {
       return GateState::kRejectedInnovation;
     case GateDecision::kHoldOff:
       return GateState::kRejectedRecovering;
+    case GateDecision::kSuspendedMotion:
+      return GateState::kSuspendedMotion;
     case GateDecision::kNoSample:
     case GateDecision::kNotAligned:
     case GateDecision::kDisabled:
