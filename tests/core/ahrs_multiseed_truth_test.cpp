@@ -12,6 +12,7 @@
 #include "core/ahrs/ahrs.hpp"
 #include "core/calib/mag_calibration.hpp"
 #include "core/sim/simulator.hpp"
+#include "tests/core/dense_tumble_calibration.hpp"
 
 namespace sins::ahrs {
 namespace {
@@ -19,18 +20,7 @@ namespace {
 constexpr double kMekfBarDeg = 1.5;  // issue #5: calibration-tumble and chair-circle
 
 calib::MagCalibration denseTumbleCalibration() {
-  auto s = sim::scenarioDefaults("calibration-tumble");
-  s.poses = 100;  // the default 20 poses leave too much of the sphere empty for the fit
-  s.tumble_stop_s = 0.1;
-  s.duration_s = 120;
-  const auto rec = sim::simulate(s, sim::DeviceConfig{}, 101);
-  EXPECT_TRUE(rec.ok) << rec.error;
-  std::vector<Eigen::Vector3d> points;
-  for (const auto& m : rec.mag)
-    points.push_back(m.mag_sensor_uT);
-  const auto fit = calib::calibrateMagnetometer(points);
-  EXPECT_TRUE(fit.ok) << fit.error;
-  return fit.calibration;
+  return test::fitDenseTumble(sim::DeviceConfig{}, 101).fit.calibration;
 }
 
 /// RMS angle between the AHRS attitude (ENU, magnetic north) and the truth, over aligned cycles.

@@ -11,6 +11,7 @@
 #include "core/dr/profile.hpp"
 #include "core/pipeline/fusion_pipeline.hpp"
 #include "core/sim/simulator.hpp"
+#include "tests/core/dense_tumble_calibration.hpp"
 #include "tests/core/pipeline_truth_support.hpp"
 
 namespace sins::pipeline {
@@ -28,24 +29,8 @@ sim::DeviceConfig device() {
   return d;
 }
 
-/// A denser tumble than the scenario's default (20 poses leave 35 % of the sphere empty, which
-/// the acceptance rule rejects): 100 poses with short stops cover it evenly.
-sim::ScenarioConfig tumbleScenario() {
-  auto s = sim::scenarioDefaults("calibration-tumble");
-  s.poses = 100;
-  s.tumble_stop_s = 0.1;
-  s.duration_s = 120;
-  return s;
-}
-
 calib::MagCalibration tumbleCalibration() {
-  const auto rec = sim::simulate(tumbleScenario(), device(), kSeed);
-  EXPECT_TRUE(rec.ok) << rec.error;
-  std::vector<Eigen::Vector3d> points;
-  for (const auto& m : rec.mag)
-    points.push_back(m.mag_sensor_uT);
-  const auto fit = calib::calibrateMagnetometer(points);
-  EXPECT_TRUE(fit.ok) << fit.error;
+  const auto [rec, fit] = test::fitDenseTumble(device(), kSeed);
   for (const auto& why : fit.acceptance.failed_checks)
     std::printf("[pipeline] tumble calibration check failed: %s\n", why.c_str());
   std::printf("[pipeline] tumble calibration: %s, hard-iron error %.3f uT, gaps %.0f %%\n",

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 
+#include "tests/core/dense_tumble_calibration.hpp"
 #include "tests/core/pipeline_truth_support.hpp"
 
 namespace sins::pipeline {
@@ -16,18 +17,7 @@ namespace {
 constexpr double kMekfBarDeg = 1.5;  // issue #5: calibration-tumble and chair-circle
 
 calib::MagCalibration denseTumbleCalibration() {
-  auto s = sim::scenarioDefaults("calibration-tumble");
-  s.poses = 100;  // the default 20 poses leave too much of the sphere empty for the fit
-  s.tumble_stop_s = 0.1;
-  s.duration_s = 120;
-  const auto rec = sim::simulate(s, sim::DeviceConfig{}, 101);
-  EXPECT_TRUE(rec.ok) << rec.error;
-  std::vector<Eigen::Vector3d> points;
-  for (const auto& m : rec.mag)
-    points.push_back(m.mag_sensor_uT);
-  const auto fit = calib::calibrateMagnetometer(points);
-  EXPECT_TRUE(fit.ok) << fit.error;
-  return fit.calibration;
+  return test::fitDenseTumble(sim::DeviceConfig{}, 101).fit.calibration;
 }
 
 class PipelineMultiSeedTruth : public ::testing::Test {
@@ -44,14 +34,22 @@ class PipelineMultiSeedTruth : public ::testing::Test {
     std::printf("[pipeline multi-seed] %-18s seed %llu: ", scenario.c_str(),
                 static_cast<unsigned long long>(seed));
     truth::print("mekf enu, lab floor", e);
+    std::printf("  accelerometer suspended %llu, off the platform %llu, suspension expired %llu\n",
+                static_cast<unsigned long long>(e.counters.acc_suspended),
+                static_cast<unsigned long long>(e.counters.acc_off_platform),
+                static_cast<unsigned long long>(e.counters.acc_suspension_expired));
     return e;
   }
 };
 calib::MagCalibration* PipelineMultiSeedTruth::cal_ = nullptr;
 
 TEST_F(PipelineMultiSeedTruth, CalibrationTumbleMekfBelowBarOnEverySeed) {
-  for (std::uint64_t seed = 1; seed <= 8; ++seed)
-    EXPECT_LT(runSeed("calibration-tumble", seed).attitude_rms_deg, kMekfBarDeg) << "seed " << seed;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const auto e = runSeed("calibration-tumble", seed);
+    EXPECT_LT(e.attitude_rms_deg, kMekfBarDeg) << "seed " << seed;
+    // Handled, not riding a floor: the DR's "moving" samples are mostly off the platform.
+    EXPECT_GT(e.counters.acc_off_platform, 2 * e.counters.acc_suspended) << "seed " << seed;
+  }
 }
 
 TEST_F(PipelineMultiSeedTruth, ChairCircleMekfAndTrackBelowBarsOnEverySeed) {
@@ -60,6 +58,7 @@ TEST_F(PipelineMultiSeedTruth, ChairCircleMekfAndTrackBelowBarsOnEverySeed) {
     EXPECT_LT(e.attitude_rms_deg, kMekfBarDeg) << "seed " << seed;
     EXPECT_LT(e.finalPercent(), 5.0) << "seed " << seed;  // the dead-reckoning issue's bar
     EXPECT_LT(e.max_track_m, 0.05 * e.distance_m) << "seed " << seed;
+    EXPECT_GT(e.counters.acc_suspended, 10 * e.counters.acc_off_platform) << "seed " << seed;
   }
 }
 

@@ -23,6 +23,7 @@ struct RunErrors {
   double distance_m = 0.0;
   double t_dr_start_s = -1.0;
   std::uint64_t zupt = 0;
+  PipelineCounters counters;
   double finalPercent() const { return 100.0 * final_track_m / distance_m; }
 };
 
@@ -73,6 +74,7 @@ inline RunErrors run(const sim::Recording& rec, const PipelineParams& params) {
   e.attitude_rms_deg = std::sqrt(sum_sq / std::max<std::size_t>(n, 1)) * kRadToDeg;
   e.heading_rms_deg = std::sqrt(sum_sq_heading / std::max<std::size_t>(n, 1)) * kRadToDeg;
   e.zupt = pipeline.counters().zupt_samples;
+  e.counters = pipeline.counters();
   EXPECT_EQ(pipeline.counters().imu_samples, rec.imu.size());
   EXPECT_EQ(pipeline.counters().mag_samples, next_mag);
   EXPECT_EQ(pipeline.counters().imu_rejected, 0u);
