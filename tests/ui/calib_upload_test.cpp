@@ -16,6 +16,7 @@
 #include "ui/calib/export_page.hpp"
 #include "ui/main_window.hpp"
 #include "ui/worker/worker_thread.hpp"
+#include "worker_test_support.hpp"
 
 using namespace sins;
 using namespace sins::ui;
@@ -84,15 +85,8 @@ class CalibUploadTest : public QObject {
     std::printf("[upload] without a device: %s\n", qPrintable(wizard->exportPage()->statusText()));
 
     // The simulated device (wire protocol, implements UPLOAD/READ_CALIBRATION).
-    ConnectionState state = ConnectionState::kDisconnected;
-    QObject context;
-    connect(worker.worker(), &FusionWorker::connectionState, &context,
-            [&state](ConnectionState s, const QString&) { state = s; });
-    ConnectionRequest request;
-    request.kind = SourceKind::kSimulatedDevice;
-    request.scenario = QStringLiteral("static");
-    emit window.connectRequested(request);
-    QTRY_COMPARE_WITH_TIMEOUT(state, ConnectionState::kConnected, 5000);
+    const test::ConnectionWatch watch(worker.worker());
+    QVERIFY(test::connectSimulatedDevice(window, watch, QStringLiteral("static")));
 
     button(wizard, "uploadCalibration")->click();
     QTRY_COMPARE_WITH_TIMEOUT(upload_spy.count(), 2, 10000);
@@ -115,7 +109,7 @@ class CalibUploadTest : public QObject {
       QCOMPARE(applied.mag_hard_iron_uT[std::size_t(k)], cal.hard_iron_uT[k]);
     QVERIFY(wizard->exportPage()->statusText().contains(QStringLiteral("Applied")));
     emit window.disconnectRequested();
-    QTRY_COMPARE_WITH_TIMEOUT(state, ConnectionState::kDisconnected, 3000);
+    QTRY_COMPARE_WITH_TIMEOUT(watch.state, ConnectionState::kDisconnected, 3000);
   }
 };
 

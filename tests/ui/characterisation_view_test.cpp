@@ -21,6 +21,7 @@
 #include "ui/plot/log_log_plot.hpp"
 #include "ui/views/characterisation_view.hpp"
 #include "ui/worker/worker_thread.hpp"
+#include "worker_test_support.hpp"
 
 using namespace sins;
 using namespace sins::ui;
@@ -61,15 +62,8 @@ class CharacterisationViewTest : public QObject {
     QVERIFY(view);
     QVERIFY(QTest::qWaitForWindowExposed(view));
 
-    ConnectionState state = ConnectionState::kDisconnected;
-    QObject context;
-    connect(worker.worker(), &FusionWorker::connectionState, &context,
-            [&state](ConnectionState s, const QString&) { state = s; });
-    ConnectionRequest request;
-    request.kind = SourceKind::kSimulatedDevice;
-    request.scenario = QStringLiteral("static");
-    emit window.connectRequested(request);
-    QTRY_COMPARE_WITH_TIMEOUT(state, ConnectionState::kConnected, 5000);
+    const test::ConnectionWatch watch(worker.worker());
+    QVERIFY(test::connectSimulatedDevice(window, watch, QStringLiteral("static")));
 
     view->findChild<QAbstractButton*>(QStringLiteral("startCapture"))->click();
     QVERIFY(view->capturing());

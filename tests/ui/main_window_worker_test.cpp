@@ -47,6 +47,19 @@ struct Observer {
   }
 };
 
+/// The main window attached to a real worker thread, shown, with an observer on the worker.
+struct LiveWindow {
+  MainWindow window;
+  WorkerThread worker;  // after the window: destroyed (thread stopped) before it
+  Observer seen;
+
+  LiveWindow() {
+    worker.attach(&window);
+    seen.watch(worker.worker());
+    window.show();
+  }
+};
+
 }  // namespace
 
 class MainWindowWorkerTest : public QObject {
@@ -55,12 +68,9 @@ class MainWindowWorkerTest : public QObject {
   void initTestCase() { test::isolateSettings(); }
 
   void runsTheSimulatedDeviceAndPlotsTheWorkersLastOutput() {
-    MainWindow window;
-    WorkerThread worker;
-    worker.attach(&window);
-    Observer seen;
-    seen.watch(worker.worker());
-    window.show();
+    LiveWindow live;
+    MainWindow& window = live.window;
+    const Observer& seen = live.seen;
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     ConnectionBar* bar = window.connectionBar();
     QCOMPARE(bar->sourceCombo()->currentText(), QStringLiteral("Simulated device"));
@@ -104,12 +114,9 @@ class MainWindowWorkerTest : public QObject {
   }
 
   void parametersPanelReconfiguresTheWorker() {
-    MainWindow window;
-    WorkerThread worker;
-    worker.attach(&window);
-    Observer seen;
-    seen.watch(worker.worker());
-    window.show();
+    LiveWindow live;
+    MainWindow& window = live.window;
+    const Observer& seen = live.seen;
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     ParametersPanel* panel = window.parametersPanel();
     panel->accGateSpin()->setValue(0.8);
