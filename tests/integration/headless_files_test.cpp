@@ -69,6 +69,21 @@ TEST(HeadlessFiles, CalibrateSimulatedTumbleAndFuseChairCircle) {
   const QJsonObject s = readJson(summary);
   EXPECT_EQ(s["track"].toObject()["non_finite_rows"].toDouble(), 0.0);
   EXPECT_TRUE(s["quality_ok"].toBool());
+  EXPECT_TRUE(s["settings"].toObject()["acc_suspension"].toBool());
+  EXPECT_GT(s["pipeline"].toObject()["acc_suspended"].toDouble(), 1000.0);
+
+  // --no-acc-suspension: the pushes tilt the AHRS and the track suffers (core/ahrs/README.md).
+  const RunResult raw = runStudio({"fuse", "--input", chair, "--calibration", cal, "--out", track,
+                                   "--summary", summary, "--no-acc-suspension"});
+  ASSERT_EQ(raw.exit_code, 0) << raw.err.toStdString();
+  const TrackErrors e_raw =
+      compareWithTruth(readCsv(track.toStdString()), readCsv(truth.toStdString()));
+  std::printf("[headless] fuse --no-acc-suspension: attitude RMS %.3f deg, track max %.3f m\n",
+              e_raw.attitude_rms_deg, e_raw.max_track_m);
+  const QJsonObject s_raw = readJson(summary);
+  EXPECT_FALSE(s_raw["settings"].toObject()["acc_suspension"].toBool());
+  EXPECT_EQ(s_raw["pipeline"].toObject()["acc_suspended"].toDouble(), 0.0);
+  EXPECT_GT(e_raw.max_track_m, 3.0 * e.max_track_m);
 }
 
 TEST(HeadlessFiles, CalibrateRealHmc5883lFullSphere) {
