@@ -69,15 +69,19 @@ void FusionPipeline::startDr(const ahrs::AhrsOutput& aligned_output) {
   dr_.setInitialSpecificForce(acc_nav0_m_s2_, C_ref_nav_body_);
   dr_started_ = true;
   level_ = false;  // the level-platform test starts at the next sample
+  tilt_rate_lp_rad_s_ = 0.0;
   suspended_ = false;
 }
 
 bool FusionPipeline::onLevelPlatform(const ImuSample& imu) {
-  const double dt_s = imu.t_s - last_imu_t_s_;
-  last_imu_t_s_ = imu.t_s;
-  const Eigen::Vector3d& up_nav = ahrs_.state().up_nav;
+  // The AHRS's previous accepted cycle: its time, attitude and gyro bias.
+  const ahrs::AhrsState& s = ahrs_.state();
+  const double dt_s = imu.t_s - s.t_last_imu_s;
+  const Eigen::Matrix3d& C_nav_body = s.last_output.C_nav_body;
+  const Eigen::Vector3d& up_nav = s.up_nav;
   // Rate about horizontal navigation axes: what tilts the body (yaw turns do not).
-  const Eigen::Vector3d rate_nav = last_C_nav_body_ * (imu.gyro_body_rad_s - last_gyro_bias_rad_s_);
+  const Eigen::Vector3d rate_nav =
+      C_nav_body * (imu.gyro_body_rad_s - s.last_output.gyro_bias_rad_s);
   const double tilt_rate_rad_s = (rate_nav - rate_nav.dot(up_nav) * up_nav).norm();
   if (!(dt_s > 0.0) || dt_s > params_.ahrs.max_imu_gap_s || !std::isfinite(tilt_rate_rad_s)) {
     level_ = false;  // a gap or a bad sample: start the test again
@@ -86,7 +90,7 @@ bool FusionPipeline::onLevelPlatform(const ImuSample& imu) {
   }
   const double alpha = dt_s / (params_.platform_tilt_rate_tau_s + dt_s);
   tilt_rate_lp_rad_s_ += alpha * (tilt_rate_rad_s - tilt_rate_lp_rad_s_);
-  const Eigen::Vector3d up_body = last_C_nav_body_.transpose() * up_nav;
+  const Eigen::Vector3d up_body = C_nav_body.transpose() * up_nav;
   const Eigen::Vector3d up_body_aligned = C_ref_nav_body_.transpose() * up_nav;
   const double tilt_rad = std::acos(std::clamp(up_body.dot(up_body_aligned), -1.0, 1.0));
   const bool level = tilt_rad <= params_.platform_max_tilt_rad &&
@@ -131,8 +135,6 @@ FusionSample FusionPipeline::processImu(const ImuSample& imu) {
     out.dr_active = dr_started_;
     return out;
   }
-  last_C_nav_body_ = out.ahrs.C_nav_body;
-  last_gyro_bias_rad_s_ = out.ahrs.gyro_bias_rad_s;
   if (out.ahrs.aligned && !dr_started_)
     startDr(out.ahrs);
   out.dr_active = dr_started_;

@@ -134,14 +134,11 @@ class FusionPipeline {
   Eigen::Vector3d acc_nav0_m_s2_ = Eigen::Vector3d::Zero();  ///< a_n0 given to the DR
   Eigen::Matrix3d C_ref_nav_body_ = Eigen::Matrix3d::Identity();
   dr::DeadReckoningOutput last_dr_;  ///< repeated for IMU samples the AHRS rejects
-  Eigen::Matrix3d last_C_nav_body_ = Eigen::Matrix3d::Identity();   ///< AHRS, previous sample
-  Eigen::Vector3d last_gyro_bias_rad_s_ = Eigen::Vector3d::Zero();  ///< AHRS, previous sample
   double tilt_rate_lp_rad_s_ = 0.0;  ///< low-passed rate about horizontal nav axes
   double level_since_s_ = 0.0;       ///< time the level-platform test last started to hold
   bool level_ = false;               ///< the level-platform test held at the previous sample
   bool suspended_ = false;           ///< the accelerometer was suspended at the previous sample
   double suspended_since_s_ = 0.0;   ///< start of the current suspension
-  double last_imu_t_s_ = 0.0;
   PipelineCounters counters_;
 };
 
