@@ -25,6 +25,7 @@ endfunction()
 
 sins_add_gtest_suite(sins_core_tests unit core sins_core)
 sins_add_gtest_suite(sins_wire_tests unit wire sins_wire)
+sins_add_gtest_suite(sins_firmware_tests unit firmware sins_sensor_models sins_wire)
 
 if(SINS_WITH_QT)
   sins_add_gtest_suite(sins_io_tests unit io sins_io)

@@ -20,7 +20,8 @@
 #include <stdint.h>
 #include <string.h>
 
-#include "io/wire/sins_crc.h"
+/* Self-contained pair: copy sins_wire.h and sins_crc.h side by side into any C project. */
+#include "sins_crc.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -93,16 +94,52 @@ static inline int sins_wire_payload_length(uint8_t type) {
 
 /* ACK status codes. */
 enum {
-  SINS_WIRE_STATUS_OK = 0,           /* ACK: command carried out */
-  SINS_WIRE_STATUS_BAD_ARGUMENT = 1, /* NAK: a field is out of range (e.g. unsupported rate) */
-  SINS_WIRE_STATUS_UNSUPPORTED = 2,  /* NAK: command type not implemented */
-  SINS_WIRE_STATUS_BUSY = 3,         /* NAK: try again later */
-  SINS_WIRE_STATUS_STORAGE_ERROR = 4 /* NAK: writing the calibration to flash failed */
+  SINS_WIRE_STATUS_OK = 0,            /* ACK: command carried out */
+  SINS_WIRE_STATUS_BAD_ARGUMENT = 1,  /* NAK: a field is out of range (e.g. unsupported rate) */
+  SINS_WIRE_STATUS_UNSUPPORTED = 2,   /* NAK: command type not implemented */
+  SINS_WIRE_STATUS_BUSY = 3,          /* NAK: try again later */
+  SINS_WIRE_STATUS_STORAGE_ERROR = 4, /* NAK: writing the calibration to flash failed */
+  SINS_WIRE_STATUS_DEVICE_ERROR = 5   /* NAK: a sensor did not take a setting (detail: register) */
 };
 
 /* DEVICE_INFO flags. */
 #define SINS_WIRE_INFO_FLAG_IMU32 0x01u      /* IMU samples are sent as IMU32 frames */
 #define SINS_WIRE_INFO_FLAG_CALIBRATED 0x02u /* a calibration is stored on the device */
+/* Fault flags (docs/firmware.md, "Fault reporting"): set while the fault lasts. */
+#define SINS_WIRE_INFO_FLAG_IMU_MISSING 0x04u  /* ADIS16470 PROD_ID wrong: no IMU frames */
+#define SINS_WIRE_INFO_FLAG_MAG_MISSING 0x08u  /* RM3100 REVID wrong: no MAG frames */
+#define SINS_WIRE_INFO_FLAG_IMU_STALLED 0x10u  /* no ADIS16470 data-ready pulse for 100 ms */
+#define SINS_WIRE_INFO_FLAG_CONFIG_ERROR 0x20u /* a configuration register did not read back */
+
+/* Scale factors of the sample frames (ADIS16470 and RM3100 datasheets). The host converts with
+ * the same numbers (core/device/adis16470.hpp, rm3100.hpp; a test checks that they agree). */
+#define SINS_WIRE_IMU16_GYRO_LSB_PER_DEG_S 10.0f /* 0.1 deg/s per LSB */
+#define SINS_WIRE_IMU16_ACCEL_LSB_PER_G 800.0f   /* 1.25 mg per LSB */
+#define SINS_WIRE_IMU32_GYRO_LSB_PER_DEG_S 655360.0f
+#define SINS_WIRE_IMU32_ACCEL_LSB_PER_G 52428800.0f
+#define SINS_WIRE_ADIS16470_GYRO_RANGE_DEG_S 2000.0f
+#define SINS_WIRE_ADIS16470_ACCEL_RANGE_G 40.0f
+#define SINS_WIRE_ADIS16470_PROD_ID 0x4056u
+#define SINS_WIRE_RM3100_REVID 0x22u
+
+/* RM3100 gain in LSB per microtesla for a cycle count; 0 for a count the datasheet does not list
+ * (the host rejects such MAG frames). */
+static inline float sins_wire_rm3100_gain(uint16_t cycle_count) {
+  switch (cycle_count) {
+    case 50:
+      return 20.0f;
+    case 100:
+      return 38.0f;
+    case 200:
+      return 75.0f;
+    case 300:
+      return 113.0f;
+    case 400:
+      return 150.0f;
+    default:
+      return 0.0f;
+  }
+}
 
 /* CALIBRATION reply status. */
 #define SINS_WIRE_CAL_VALID 0u /* the values are the stored calibration */

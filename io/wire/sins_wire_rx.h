@@ -13,7 +13,7 @@
 #ifndef SINS_WIRE_RX_H
 #define SINS_WIRE_RX_H
 
-#include "io/wire/sins_wire.h"
+#include "sins_wire.h" /* same folder: the three headers travel together */
 
 #ifdef __cplusplus
 extern "C" {
