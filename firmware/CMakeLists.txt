@@ -25,3 +25,11 @@ add_library(sins_sensor_models STATIC ${SINS_SENSOR_MODEL_SOURCES})
 sins_firmware_c_target(sins_sensor_models)
 target_include_directories(sins_sensor_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/models)
 target_link_libraries(sins_sensor_models PUBLIC sins_firmware)
+
+# The Arduino sketch compiled and run on the host against a minimal Arduino API stub whose pins
+# and SPI bus lead to the sensor models (tests/firmware/firmware_arduino_test.cpp).
+add_library(sins_arduino_sketch STATIC ports/arduino/host_stub/sketch_on_host.cpp
+                                       ports/arduino/host_stub/arduino_stub.cpp)
+sins_target_options(sins_arduino_sketch)
+target_include_directories(sins_arduino_sketch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ports/arduino/host_stub)
+target_link_libraries(sins_arduino_sketch PUBLIC sins_sensor_models)

@@ -13,6 +13,8 @@ PACKAGES=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   # GUI tests under a real X server, software OpenGL
   xvfb xauth libgl1-mesa-dri libglx-mesa0 mesa-utils qt6-qpa-plugins fonts-dejavu-core
+  # reference firmware: Cortex-M cross compiler, its C library, the emulator
+  gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
   # packaging checks
   lintian appstream desktop-file-utils dpkg-dev file imagemagick librsvg2-bin
 )

@@ -25,7 +25,7 @@ endfunction()
 
 sins_add_gtest_suite(sins_core_tests unit core sins_core)
 sins_add_gtest_suite(sins_wire_tests unit wire sins_wire)
-sins_add_gtest_suite(sins_firmware_tests unit firmware sins_sensor_models sins_wire)
+sins_add_gtest_suite(sins_firmware_tests unit firmware sins_arduino_sketch sins_sensor_models sins_wire)
 
 if(SINS_WITH_QT)
   sins_add_gtest_suite(sins_io_tests unit io sins_io)
@@ -38,6 +38,17 @@ if(SINS_WITH_QT)
       SINS_STUDIO_EXE="$<TARGET_FILE:sins-studio>"
       SINS_SIM_EXE="$<TARGET_FILE:sins-sim>")
   endif()
+
+  # The firmware on QEMU, end to end: not a ctest test (it needs qemu-system-arm and the
+  # cross-built ELF); packaging/run-firmware-check.sh runs it as its own CI phase.
+  add_executable(sins_firmware_qemu_check firmware_qemu/firmware_qemu_check.cpp)
+  sins_target_options(sins_firmware_qemu_check)
+  target_include_directories(sins_firmware_qemu_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(sins_firmware_qemu_check PRIVATE sins_io)
+  add_dependencies(sins_firmware_qemu_check sins-studio sins-sim)
+  target_compile_definitions(sins_firmware_qemu_check PRIVATE
+    SINS_STUDIO_EXE="$<TARGET_FILE:sins-studio>"
+    SINS_SIM_EXE="$<TARGET_FILE:sins-sim>")
 
   # Qt Test: one executable per test file, each run under a real X server (Xvfb).
   file(GLOB _gui_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
