@@ -1,17 +1,10 @@
 # The reference firmware built for the host: the portable core (sins_firmware) and the
 # register-level sensor models (sins_sensor_models) that the tests drive it with. The same C
 # files are cross-compiled for the Cortex-M4 port (ports/qemu-mps2-an386/Makefile).
+# Strict C99 with the project's warnings and sanitizers (sins_target_options).
 function(sins_firmware_c_target target)
+  sins_target_options(${target})
   set_target_properties(${target} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
-  if(SINS_WARNINGS_AS_ERRORS)
-    target_compile_options(${target} PRIVATE -Werror)
-  endif()
-  if(SINS_SANITIZERS)
-    list(JOIN SINS_SANITIZERS "," _san)
-    target_compile_options(${target} PRIVATE -fsanitize=${_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
-    target_link_options(${target} PUBLIC -fsanitize=${_san})
-  endif()
 endfunction()
 
 file(GLOB SINS_FIRMWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.c)

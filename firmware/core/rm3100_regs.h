@@ -5,8 +5,9 @@
 
 #define RM3100_REG_POLL 0x00u /* single measurement: bits 4..6 = X, Y, Z */
 #define RM3100_REG_CMM 0x01u  /* continuous measurement mode */
-#define RM3100_REG_CCX 0x04u  /* cycle counts, 16-bit big endian: CCX 04-05, CCY 06-07, CCZ 08-09 \
-                               */
+#define RM3100_REG_CCX                                                      \
+  0x04u /* cycle counts, 16-bit big endian: CCX 04-05, CCY 06-07, CCZ 08-09 \
+         */
 #define RM3100_REG_CCY 0x06u
 #define RM3100_REG_CCZ 0x08u
 #define RM3100_REG_TMRC 0x0Bu /* continuous-mode rate */

@@ -9,6 +9,23 @@ void sins_fw_default_config(sins_fw_config_t* config) {
   config->cycle_count = RM3100_CYCLE_COUNT_DEFAULT;
   config->mag_rate_hz = 75.0f;
   config->filt_ctrl = 0;
+  config->mag_axes[0] = 1;
+  config->mag_axes[1] = 2;
+  config->mag_axes[2] = 3;
+}
+
+/* The counts in the IMU's axes (docs/protocol.md, MAG "Axes and sign"); an invalid map entry
+ * passes its own axis through. */
+static void mount_mag_axes(const int8_t axes[3], const int32_t sensor[3], int32_t out[3]) {
+  int i;
+  for (i = 0; i < 3; ++i) {
+    const int v = axes[i];
+    const int axis = v < 0 ? -v : v;
+    if (axis < 1 || axis > 3)
+      out[i] = sensor[i];
+    else
+      out[i] = v < 0 ? -sensor[axis - 1] : sensor[axis - 1];
+  }
 }
 
 static uint32_t now_us(const sins_fw_t* fw) {
@@ -151,8 +168,10 @@ static void serve_mag(sins_fw_t* fw) {
   uint8_t frame[SINS_WIRE_OVERHEAD + SINS_WIRE_LEN_MAG];
   if ((fw->flags & SINS_WIRE_INFO_FLAG_MAG_MISSING) || !fw->hal->mag_drdy(fw->hal->ctx))
     return;
+  int32_t counts[3];
   sample.t_us = now_us(fw);
-  rm3100_read_counts(&fw->mag, sample.counts);
+  rm3100_read_counts(&fw->mag, counts);
+  mount_mag_axes(fw->config.mag_axes, counts, sample.counts);
   sample.cycle_count = fw->mag.cycle_count;
   if (queue(fw, frame, sins_wire_encode_mag(frame, sizeof frame, &sample), &fw->stats.mag_frames))
     fw->stats.last_sample_t_us = sample.t_us;

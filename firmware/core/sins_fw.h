@@ -30,6 +30,9 @@ typedef struct {
   uint16_t cycle_count; /* RM3100 */
   float mag_rate_hz;    /* requested; TMRC nearest */
   uint16_t filt_ctrl;   /* ADIS16470 Bartlett filter */
+  /* Board mounting: MAG axis i = sign(v) * RM3100 axis |v| (1 = X, 2 = Y, 3 = Z) for
+   * v = mag_axes[i], so that MAG frames are parallel to the IMU axes. {1, 2, 3}: as soldered. */
+  int8_t mag_axes[3];
 } sins_fw_config_t;
 
 void sins_fw_default_config(sins_fw_config_t* config);

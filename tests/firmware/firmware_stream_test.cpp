@@ -61,6 +61,23 @@ TEST(FirmwareStream, BootDeviceInfoDescribesTheSensorsAndTheScales) {
   EXPECT_EQ(i.mag_cycle_count, 200);
 }
 
+TEST(FirmwareStream, TheMountingMapTurnsMagCountsIntoTheImuAxes) {
+  FakeBoard b;
+  b.motion.field_uT = {10.0f, -20.0f, 30.0f};  // in the RM3100's axes
+  sins_fw_config_t config;
+  sins_fw_default_config(&config);
+  config.mag_axes[0] = 2;  // RM3100 turned 90 deg about z and upside down: x = Y, y = -X, z = -Z
+  config.mag_axes[1] = -1;
+  config.mag_axes[2] = -3;
+  b.start(&config);
+  b.run(30000);
+  const auto mag = FakeBoard::only<wire::MagEvent>(b.received());
+  ASSERT_FALSE(mag.empty());
+  EXPECT_EQ(mag.back().counts.x, -1500);
+  EXPECT_EQ(mag.back().counts.y, -750);
+  EXPECT_EQ(mag.back().counts.z, -2250);
+}
+
 TEST(FirmwareStream, BurstChecksumErrorsDropTheSampleAndAreCounted) {
   FakeBoard b;
   b.start();
