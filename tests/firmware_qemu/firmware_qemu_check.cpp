@@ -252,8 +252,10 @@ int main(int argc, char** argv) {
     if (m.hasMatch())
       pty = m.captured(1);
   }
-  check(!pty.isEmpty(), "QEMU mps2-an386 running, firmware UART0 on " +
-                            (pty.isEmpty() ? qemu_out.toStdString() : pty.toStdString()));
+  check(!pty.isEmpty(),
+        "QEMU mps2-an386 running, firmware UART0 on " +
+            (pty.isEmpty() ? (qemu.errorString() + QStringLiteral(": ") + qemu_out).toStdString()
+                           : pty.toStdString()));
   if (pty.isEmpty())
     return 1;
   QString boot;
