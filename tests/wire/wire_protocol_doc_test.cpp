@@ -16,8 +16,10 @@
 namespace {
 
 std::string readDoc() {
-  // Found from this source file, so it works wherever the build directory is.
-  std::ifstream in(std::filesystem::path(__FILE__).parent_path() / "../../docs/protocol.md");
+  // From the absolute source path CMake passes (<root>/tests/data), not __FILE__: the machine's
+  // ccache (base_dir) makes __FILE__ relative, and ctest runs the tests in another directory.
+  std::ifstream in(std::filesystem::path(SINS_TEST_DATA_DIR).parent_path().parent_path() /
+                   "docs/protocol.md");
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
