@@ -20,6 +20,8 @@ QString statusName(std::uint8_t status) {
       return QStringLiteral("busy");
     case SINS_WIRE_STATUS_STORAGE_ERROR:
       return QStringLiteral("storage error");
+    case SINS_WIRE_STATUS_DEVICE_ERROR:
+      return QStringLiteral("device error");
     default:
       return QStringLiteral("status %1").arg(status);
   }

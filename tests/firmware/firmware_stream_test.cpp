@@ -94,6 +94,18 @@ TEST(FirmwareStream, BurstChecksumErrorsDropTheSampleAndAreCounted) {
   EXPECT_GE(imu.size(), 195u);
 }
 
+TEST(FirmwareStream, SamplesTheLoopDidNotReadInTimeAreCountedAsMissed) {
+  FakeBoard b;
+  b.start();
+  b.run(10000);
+  b.received();
+  b.advance(2600);  // the loop stalls for 5 sample periods: only the newest burst is read
+  b.run(10000);
+  b.received();
+  EXPECT_EQ(b.fw.stats.missed_samples, 4u);
+  EXPECT_EQ(b.decoder.counters().lost_samples, 4u);  // the host sees the same gap
+}
+
 TEST(FirmwareStream, DiagStatBitsArePassedThroughAndCounted) {
   FakeBoard b;
   b.start();
