@@ -5,6 +5,7 @@
 #include "app/headless/calibrate_command.hpp"
 #include "app/headless/characterize_command.hpp"
 #include "app/headless/demo_command.hpp"
+#include "app/headless/evaluate_command.hpp"
 #include "app/headless/fuse_command.hpp"
 #include "app/headless/headless.hpp"
 #include "app/headless/monitor_command.hpp"
@@ -30,6 +31,9 @@ const std::vector<Command>& commands() {
        QStringLiteral("magnetometer calibration from a recording (JSON, C header, INI)"),
        runCalibrate},
       {QStringLiteral("fuse"), QStringLiteral("AHRS + dead reckoning over a recording"), runFuse},
+      {QStringLiteral("evaluate"),
+       QStringLiteral("orientation error of a track against a reference (motion capture)"),
+       runEvaluate},
       {QStringLiteral("monitor"),
        QStringLiteral("live statistics and attitude from a serial port; records"), runMonitor},
       {QStringLiteral("characterize"),

@@ -141,6 +141,9 @@ QJsonObject pipelineCountersJson(const pipeline::FusionPipeline& p) {
   o[QStringLiteral("mag_rejected_dip")] = n(a.mag_rejected_dip);
   o[QStringLiteral("mag_holdoff")] = n(a.mag_holdoff);
   o[QStringLiteral("mag_rejected_innovation")] = n(a.mag_rejected_innovation);
+  o[QStringLiteral("mag_no_horizontal")] = n(a.mag_no_horizontal);
+  o[QStringLiteral("mag_new_reference")] = n(a.mag_new_reference);
+  o[QStringLiteral("mag_after_max_rejection")] = n(a.mag_after_max_rejection);
   o[QStringLiteral("mag_stale")] = n(a.mag_stale);
   o[QStringLiteral("rest_samples")] = n(a.rest_samples);
   o[QStringLiteral("rest_bias_rejected")] = n(a.rest_bias_rejected);

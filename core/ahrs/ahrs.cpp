@@ -52,6 +52,8 @@ const char* toString(GateDecision d) {
       return "rejected: sample too old";
     case GateDecision::kRejectedInnovation:
       return "rejected: heading disagrees with the gyro";
+    case GateDecision::kNoHorizontal:
+      return "unused: field (nearly) vertical, no heading";
     case GateDecision::kUnusedNoAcc:
       return "unused: accelerometer rejected (seed)";
     case GateDecision::kSuspendedMotion:
@@ -167,6 +169,7 @@ void Ahrs::align(bool at_rest) {
   const Eigen::Vector3d up_body = w.meanAcc().normalized();
   s.gravity_ref_m_s2 = w.meanAcc().norm();
   s.gyro_ac_rms_rad_s = w.gyroAcRms();
+  s.imu_sample_interval_s = w.n_imu > 1 ? w.duration_s() / (w.n_imu - 1) : 0.0;
   s.acc_ac_rms_m_s2 = w.accAcRms();
   const Eigen::Vector3d bias = at_rest ? w.meanGyro() : Eigen::Vector3d::Zero();
   Eigen::Vector3d mag_body = Eigen::Vector3d::UnitY();
@@ -174,6 +177,7 @@ void Ahrs::align(bool at_rest) {
     mag_body = w.meanMag().normalized();
     s.mag_ref_norm_uT = w.meanMag().norm();
     s.dip_ref_rad = angleBetweenVectors(up_body, mag_body);
+    s.mag_disturbance.reset(s.mag_ref_norm_uT, s.dip_ref_rad);
   }
 
   Quat q0 = Quat::Identity();
@@ -227,18 +231,19 @@ void Ahrs::align(bool at_rest) {
   s.mekf.P.setZero();
   s.mekf.P.block<3, 3>(0, 0) = C0.transpose() * P_nav * C0;
   s.mekf.P.block<3, 3>(3, 3) = Eigen::Matrix3d::Identity() * b_std * b_std;
+  s.gravity_lp.reset(q0, w.meanAcc(), params_.acc_lowpass_tau_s);
 }
 
-GateDecision Ahrs::accGate(const ImuSample& imu, bool accelerating) {
+GateDecision Ahrs::accGate(const Eigen::Vector3d& acc_body_m_s2, double t_s, bool accelerating) {
   if (accelerating) {
     ++state_.counters.acc_suspended;
     return GateDecision::kSuspendedMotion;
   }
-  const double dev = std::abs(imu.acc_body_m_s2.norm() - state_.gravity_ref_m_s2);
+  const double dev = std::abs(acc_body_m_s2.norm() - state_.gravity_ref_m_s2);
   GateDecision d = GateDecision::kUsed;
   if (params_.gates_enabled) {
     d = state_.acc_gate.evaluate(dev <= params_.acc_norm_tolerance_m_s2,
-                                 GateDecision::kRejectedNorm, imu.t_s, params_.acc_holdoff_s);
+                                 GateDecision::kRejectedNorm, t_s, params_.acc_holdoff_s);
   }
   if (d == GateDecision::kUsed)
     ++state_.counters.acc_used;
@@ -267,16 +272,19 @@ GateDecision Ahrs::magGate(const ImuSample& imu, const Eigen::Vector3d& omega,
   // The body turned by omega*age since the sample: express the field at the IMU time.
   mag_body = quatFromRotationVector(omega * age).toRotationMatrix().transpose() * m.mag_sensor_uT;
   GateDecision d = GateDecision::kUsed;
+  s.mag_after_max_rejection = false;
   if (params_.gates_enabled) {
-    const bool norm_ok =
-        std::abs(mag_body.norm() - s.mag_ref_norm_uT) <= params_.mag_norm_tolerance_uT;
-    // Dip against the estimated gravity direction: steadier than the raw accelerometer in motion
-    // (computed here, only in the cycles that have a magnetometer sample to test).
-    const Eigen::Vector3d up_body = q_nav_body.toRotationMatrix().transpose() * s.up_nav;
-    const bool dip_ok = std::abs(angleBetweenVectors(up_body, mag_body) - s.dip_ref_rad) <=
-                        params_.dip_tolerance_rad;
-    const GateDecision reason = !norm_ok ? GateDecision::kRejectedNorm : GateDecision::kRejectedDip;
-    d = s.mag_gate.evaluate(norm_ok && dip_ok, reason, m.t_s, params_.mag_holdoff_s);
+    // Dip against the estimated gravity direction: steadier than the raw accelerometer in motion.
+    const Eigen::Vector3d up_body = q_nav_body.conjugate() * s.up_nav;
+    const MagDisturbanceDecision md = s.mag_disturbance.update(
+        params_, mag_body.norm(), angleBetweenVectors(up_body, mag_body),
+        headingConsistent(imu.t_s, mag_body), mag_dt_s, s.rest_gyro_lp.norm());
+    d = md.gate;
+    s.mag_after_max_rejection = md.after_max_rejection;
+    if (md.new_reference)
+      ++s.counters.mag_new_reference;
+    if (md.after_max_rejection)
+      ++s.counters.mag_after_max_rejection;
   }
   switch (d) {
     case GateDecision::kUsed:
@@ -288,11 +296,25 @@ GateDecision Ahrs::magGate(const ImuSample& imu, const Eigen::Vector3d& omega,
     case GateDecision::kRejectedDip:
       ++s.counters.mag_rejected_dip;
       break;
+    case GateDecision::kRejectedInnovation:
+      ++s.counters.mag_rejected_innovation;
+      break;
     default:
       ++s.counters.mag_holdoff;
       break;
   }
   return d;
+}
+
+bool Ahrs::headingConsistent(double t_s, const Eigen::Vector3d& mag_body) const {
+  const AhrsState& s = state_;
+  if (params_.mode != AhrsMode::kMekf || !(params_.mag_innovation_tolerance_rad > 0.0) ||
+      t_s - s.t_last_heading_update_s >= params_.mag_innovation_timeout_s)
+    return true;
+  const HeadingInnovation hi = mekfHeadingInnovation(s.mekf, mag_body, s.mag_ref_nav, s.up_nav);
+  return !hi.horizontal ||
+         std::abs(hi.innovation_rad) <=
+             std::max(params_.mag_innovation_tolerance_rad, 3.0 * std::sqrt(hi.predicted_var));
 }
 
 AhrsOutput Ahrs::updateImu(const ImuSample& imu, bool accelerating) {
@@ -360,13 +382,27 @@ AhrsOutput Ahrs::updateImu(const ImuSample& imu, bool accelerating) {
 
 void Ahrs::stepSeed(const ImuSample& imu, double dt, bool accelerating, AhrsOutput& out) {
   AhrsState& s = state_;
-  if (dt > 0.0)
-    seedPredict(s.seed, dt);
-  const Quat q_pred = s.seed.q();
   const Eigen::Vector3d omega = imu.gyro_body_rad_s - s.seed_gyro_bias_rad_s;
+  const double dt_var = std::max(dt, 1e-4);
+  if (dt > 0.0) {
+    // Q of the constant-rate model is the change of the rate over a step (angular
+    // acceleration), not the gyro's noise; Q of q is the gyro noise integrated over the step.
+    const double w_step = params_.seed_angular_acc_rad_s2 * dt;
+    const double gyro_nd = params_.gyro_noise_density_rad_s_rthz;
+    s.seed.q_diag.head<3>().setConstant(w_step * w_step);
+    s.seed.q_diag.tail<4>().setConstant(0.25 * gyro_nd * gyro_nd * dt);
+    seedPredict(s.seed, dt);
+    s.gravity_lp.propagate(omega, dt);
+    if (!accelerating)
+      s.gravity_lp.filter(imu.acc_body_m_s2, dt);
+  }
+  const Quat q_pred = s.seed.q();
+  const Eigen::Vector3d acc_observed_body =
+      params_.acc_lowpass_tau_s > 0.0 ? s.gravity_lp.accBody() : imu.acc_body_m_s2;
   Eigen::Vector3d mag_body = Eigen::Vector3d::Zero();
   double mag_dt = 0.0;
-  out.acc_gate = accGate(imu, accelerating);
+  // Fig. 6 tests the magnitude of the sample itself ("if it does not equal 1 g").
+  out.acc_gate = accGate(imu.acc_body_m_s2, imu.t_s, accelerating);
   out.mag_gate = magGate(imu, omega, q_pred, mag_body, mag_dt);
   out.acc_used = out.acc_gate == GateDecision::kUsed;
   // Fig. 6: without a valid accelerometer the seed filter propagates the gyro only.
@@ -380,7 +416,7 @@ void Ahrs::stepSeed(const ImuSample& imu, double dt, bool accelerating, AhrsOutp
   out.gn_residual = 0.0;
   out.gn_converged = false;
   if (out.acc_used) {
-    std::array<VectorObservation, 2> obs{VectorObservation{s.up_nav, imu.acc_body_m_s2, 1.0},
+    std::array<VectorObservation, 2> obs{VectorObservation{s.up_nav, acc_observed_body, 1.0},
                                          VectorObservation{s.mag_ref_nav, mag_body, 1.0}};
     const std::span<const VectorObservation> used(obs.data(), out.mag_used ? 2 : 1);
     const GaussNewtonResult gn = solveGaussNewton(
@@ -388,6 +424,16 @@ void Ahrs::stepSeed(const ImuSample& imu, double dt, bool accelerating, AhrsOutp
     Quat q_obs = gn.q_nav_body;
     if (q_obs.dot(q_pred) < 0.0)
       q_obs.coeffs() = -q_obs.coeffs();  // q and -q are the same rotation: stay near x^-
+    // Loose coupling, graded: R of the observed q grows with how far |a| (and |m|) are from
+    // their references, so a doubtful observation pulls less instead of all or nothing.
+    const double dev_a =
+        std::abs(acc_observed_body.norm() - s.gravity_ref_m_s2) / params_.acc_dynamic_scale_m_s2;
+    const double dev_m =
+        out.mag_used ? std::abs(mag_body.norm() - s.mag_ref_norm_uT) / params_.mag_norm_tolerance_uT
+                     : 0.0;
+    const double nd = params_.acc_direction_noise_rad_rts;
+    s.seed.r_diag.tail<4>().setConstant(0.25 * nd * nd / dt_var *
+                                        (1.0 + dev_a * dev_a + dev_m * dev_m));
     seedUpdate(s.seed, omega, &q_obs);
     out.gn_iterations = gn.iterations;
     out.gn_residual = gn.residual;
@@ -405,10 +451,14 @@ void Ahrs::stepMekf(const ImuSample& imu, double dt, bool accelerating, AhrsOutp
   AhrsState& s = state_;
   const Eigen::Vector3d omega = imu.gyro_body_rad_s - s.mekf.bias_rad_s;
   if (dt > 0.0) {
-    const Eigen::Vector3d omega_mid =
-        0.5 * (imu.gyro_body_rad_s + s.last_gyro_rad_s) - s.mekf.bias_rad_s;
-    mekfPredict(s.mekf, omega_mid, dt, params_.gyro_noise_density_rad_s_rthz,
+    // A MEMS gyro sample is the filtered, decimated rate over the interval that ends at its time
+    // stamp, so it is integrated over (t_prev, t]: averaging it with the previous sample delays
+    // the attitude by half a step (3 deg of inclination error at 1,400 deg/s on BROAD trial 07).
+    mekfPredict(s.mekf, omega, dt, params_.gyro_noise_density_rad_s_rthz,
                 params_.gyro_bias_random_walk_rad_s2_rthz);
+    s.gravity_lp.propagate(omega, dt);
+    if (!accelerating)  // a suspended accelerometer would put the push into the low-pass
+      s.gravity_lp.filter(imu.acc_body_m_s2, dt);
   }
   const double dt_var = std::max(dt, 1e-4);
   if (s.at_rest) {
@@ -423,35 +473,33 @@ void Ahrs::stepMekf(const ImuSample& imu, double dt, bool accelerating, AhrsOutp
     else
       ++s.counters.rest_bias_rejected;
   }
+  // Gravity is observed through the low-pass (the raw sample if acc_lowpass_tau_s is 0).
+  const Eigen::Vector3d acc_observed_body =
+      params_.acc_lowpass_tau_s > 0.0 ? s.gravity_lp.accBody() : imu.acc_body_m_s2;
   Eigen::Vector3d mag_body = Eigen::Vector3d::Zero();
   double mag_dt = 0.0;
-  out.acc_gate = accGate(imu, accelerating);
+  out.acc_gate = accGate(acc_observed_body, imu.t_s, accelerating);
   out.mag_gate = magGate(imu, omega, s.mekf.q_nav_body, mag_body, mag_dt);
   out.acc_used = out.acc_gate == GateDecision::kUsed;
   if (out.acc_used) {
-    const double dev = std::abs(imu.acc_body_m_s2.norm() - s.gravity_ref_m_s2);
+    const double dev = std::abs(acc_observed_body.norm() - s.gravity_ref_m_s2);
     const double r = dev / params_.acc_dynamic_scale_m_s2;
     const double nd = params_.acc_direction_noise_rad_rts;
-    mekfUpdateGravity(s.mekf, imu.acc_body_m_s2, s.up_nav, nd * nd / dt_var * (1.0 + r * r));
+    mekfUpdateGravity(s.mekf, acc_observed_body, s.up_nav, nd * nd / dt_var * (1.0 + r * r));
   }
   out.mag_used = false;
   if (out.mag_gate == GateDecision::kUsed) {
     const double nd = params_.mag_heading_noise_rad_rts;
     const double interval = std::clamp(mag_dt, dt_var, 1.0);
-    const bool innovation_test = params_.gates_enabled && imu.t_s - s.t_last_heading_update_s <
-                                                              params_.mag_innovation_timeout_s;
-    const HeadingUpdate hu =
-        mekfUpdateHeading(s.mekf, mag_body, s.mag_ref_nav, s.up_nav, nd * nd / interval,
-                          innovation_test ? params_.mag_innovation_tolerance_rad : 1e9);
-    out.mag_used = hu == HeadingUpdate::kUsed;
+    const double factor = s.mag_after_max_rejection ? params_.mag_rejection_factor : 1.0;
+    out.mag_used = mekfUpdateHeading(s.mekf, mag_body, s.mag_ref_nav, s.up_nav,
+                                     factor * nd * nd / interval) == HeadingUpdate::kUsed;
     if (out.mag_used) {
       s.t_last_heading_update_s = imu.t_s;
-    } else if (hu == HeadingUpdate::kRejectedInnovation) {
-      out.mag_gate = GateDecision::kRejectedInnovation;
-      s.mag_gate.open = false;  // the hold-off applies as for the other magnetometer tests
-      s.mag_gate.inside_since_valid = false;
+    } else {
+      out.mag_gate = GateDecision::kNoHorizontal;
       --s.counters.mag_used;
-      ++s.counters.mag_rejected_innovation;
+      ++s.counters.mag_no_horizontal;
     }
   }
   out.gn_iterations = 0;

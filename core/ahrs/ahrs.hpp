@@ -11,6 +11,8 @@
 #include "core/ahrs/ahrs_params.hpp"
 #include "core/ahrs/alignment.hpp"
 #include "core/ahrs/gate.hpp"
+#include "core/ahrs/gravity_lowpass.hpp"
+#include "core/ahrs/mag_disturbance.hpp"
 #include "core/ahrs/mekf.hpp"
 #include "core/ahrs/seed_ekf.hpp"
 #include "core/types/samples.hpp"
@@ -35,16 +37,19 @@ struct AhrsState {
   Eigen::Vector3d mag_ref_nav = Eigen::Vector3d::UnitY();  ///< unit field direction
   double gravity_ref_m_s2 = kStandardGravity_m_s2;         ///< |a| during alignment
   double mag_ref_norm_uT = 0.0;                            ///< |m_n0|
-  double dip_ref_rad = 0.0;  ///< angle between up and m at alignment (pi/2 + inclination)
+  double dip_ref_rad = 0.0;            ///< angle between up and m at alignment (pi/2 + inclination)
+  double imu_sample_interval_s = 0.0;  ///< mean IMU interval during the alignment window, s
   Eigen::Vector3d gyro_ac_rms_rad_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d acc_ac_rms_m_s2 = Eigen::Vector3d::Zero();
 
   SeedEkfState seed;
   Eigen::Vector3d seed_gyro_bias_rad_s = Eigen::Vector3d::Zero();  ///< from the alignment
   MekfState mekf;
+  GravityLowPass gravity_lp;  ///< mekf: the accelerometer low-passed in the gyro frame
 
   HoldOffGate acc_gate;
-  HoldOffGate mag_gate;
+  MagDisturbance mag_disturbance;
+  bool mag_after_max_rejection = false;  ///< this cycle's sample is used with inflated variance
   bool mag_pending = false;
   MagSample pending_mag;
   bool have_last_mag_used = false;
@@ -87,11 +92,14 @@ class Ahrs {
   void updateRestDetector(const ImuSample& imu, double dt_s);
   void tryAlign(const ImuSample& imu);
   void align(bool at_rest);
-  GateDecision accGate(const ImuSample& imu, bool accelerating);
+  /// The |a| test on the specific force the filter is about to observe (raw or low-passed).
+  GateDecision accGate(const Eigen::Vector3d& acc_body_m_s2, double t_s, bool accelerating);
   /// Takes the queued magnetometer sample if it is due; fills mag_body (rotated to t_imu).
   /// q_nav_body (the current estimate) gives the up direction for the dip test.
   GateDecision magGate(const ImuSample& imu, const Eigen::Vector3d& omega_rad_s,
                        const Quat& q_nav_body, Eigen::Vector3d& mag_body, double& mag_dt_s);
+  /// mekf: the sample's heading agrees with the gyro-propagated heading (or is not tested).
+  bool headingConsistent(double t_s, const Eigen::Vector3d& mag_body) const;
   void stepSeed(const ImuSample& imu, double dt_s, bool accelerating, AhrsOutput& out);
   void stepMekf(const ImuSample& imu, double dt_s, bool accelerating, AhrsOutput& out);
   void fillAttitude(AhrsOutput& out) const;

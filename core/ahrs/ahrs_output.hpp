@@ -11,13 +11,15 @@ namespace sins::ahrs {
 
 /// What a gate decided about one sensor in one cycle.
 enum class GateDecision : std::uint8_t {
-  kUsed,                ///< the sample went into the filter
-  kNoSample,            ///< no new sample this cycle (magnetometer slower than the IMU)
-  kNotAligned,          ///< still in the initial alignment
-  kDisabled,            ///< sensor switched off (6-D mode, or no magnetometer during alignment)
-  kRejectedNorm,        ///< | |a| - g | or | |m| - |m_n0| | outside its tolerance
-  kRejectedDip,         ///< dip angle differs from its initial value by more than the tolerance
-  kHoldOff,             ///< back inside tolerance, but not yet for the hold-off time
+  kUsed,          ///< the sample went into the filter
+  kNoSample,      ///< no new sample this cycle (magnetometer slower than the IMU)
+  kNotAligned,    ///< still in the initial alignment
+  kDisabled,      ///< sensor switched off (6-D mode, or no magnetometer during alignment)
+  kRejectedNorm,  ///< | |a| - g | or | |m| - |m_n0| | outside its tolerance
+  kRejectedDip,   ///< dip angle differs from its reference by more than the tolerance
+  /// Back inside tolerance, but not yet for the hold-off time (accelerometer: acc_holdoff_s;
+  /// magnetometer: mag_min_undisturbed_s).
+  kHoldOff,
   kRejectedBadInput,    ///< NaN/Inf, or a zero vector
   kStale,               ///< magnetometer sample too old at the next IMU step
   kRejectedInnovation,  ///< mekf: heading disagrees with the gyro-propagated heading
@@ -25,6 +27,7 @@ enum class GateDecision : std::uint8_t {
   /// Accelerometer: the caller reported the body accelerating (the pipeline, while the dead
   /// reckoning is between stops on a level platform), so gravity was not observed this cycle.
   kSuspendedMotion,
+  kNoHorizontal,  ///< mekf: magnetometer valid, but the field is (nearly) vertical: no heading
 };
 
 const char* toString(GateDecision decision);
@@ -42,7 +45,10 @@ struct AhrsCounters {
   std::uint64_t mag_rejected_norm = 0;
   std::uint64_t mag_rejected_dip = 0;
   std::uint64_t mag_holdoff = 0;
-  std::uint64_t mag_rejected_innovation = 0;
+  std::uint64_t mag_rejected_innovation = 0;  ///< heading disagrees with the gyro (mekf)
+  std::uint64_t mag_no_horizontal = 0;        ///< used nowhere: field nearly vertical (mekf)
+  std::uint64_t mag_new_reference = 0;        ///< a consistent new field became the reference
+  std::uint64_t mag_after_max_rejection = 0;  ///< used with inflated variance after long rejection
   std::uint64_t mag_unused_no_acc = 0;
   std::uint64_t mag_bad_input = 0;
   std::uint64_t mag_stale = 0;

@@ -52,22 +52,42 @@ struct AhrsParams {
   /// Accelerometer used only when | |a| - g | is below this, m/s^2 (0.1 g: allows hand-held motion
   /// while rejecting hard accelerations, whose direction error would be up to ~6 deg).
   double acc_norm_tolerance_m_s2 = 0.1 * kStandardGravity_m_s2;
-  /// Magnetometer used only when | |m| - |m_n0| | is below this, uT (real calibrations leave a few
-  /// uT of norm ripple; a nearby magnet or steel changes the norm by more).
+  // Magnetic disturbances (mag_disturbance.hpp): norm and dip against a reference that adapts.
+  /// The field is disturbed when its norm differs from the reference by more than this, uT
+  /// (about 10 % of the Earth's field; vqf's magNormTh). A calibration leaves ~1 % of ripple.
   double mag_norm_tolerance_uT = 5.0;
-  /// Magnetometer used only when the dip angle (between the gravity direction and m) is within
-  /// this of its value at alignment, rad.
+  /// ... or its dip angle (between up and the field) by more than this, rad (vqf: 10 deg; 5 deg
+  /// was better on BROAD and the simulator).
   double dip_tolerance_rad = 5.0 * kDegToRad;
-  /// mekf: the magnetometer heading is not used when it disagrees with the gyro-propagated
-  /// heading by more than max(this, 3 sigma of the heading estimate), rad: catches disturbances
-  /// that keep |m| and the dip angle (a magnet beside the sensor). The gate widens by itself as
-  /// the heading uncertainty grows without magnetometer updates.
-  double mag_innovation_tolerance_rad = 5.0 * kDegToRad;
-  /// ... and it is not applied at all after this long without a heading update, so a heading
-  /// that really drifted is corrected again, s.
+  /// mekf: ... or its heading disagrees with the gyro-propagated heading by more than
+  /// max(this, 3 sigma of the predicted heading), rad: catches a disturbance that keeps |m| and
+  /// the dip (a magnet carried with the sensor). The field is used again once it agrees with the
+  /// gyro. 0 (default) disables the test: on the 12 BROAD recordings it raised the mean error
+  /// from 2.03 to 2.17 deg (indoor fields bend by more than 5 deg along a path, and an
+  /// inclination error e shows as e * tan(dip) of heading), so it suits clean outdoor fields.
+  double mag_innovation_tolerance_rad = 0.0;
+  /// ... not tested after this long without a heading update (the gyro heading itself may have
+  /// drifted by more than the tolerance), s.
   double mag_innovation_timeout_s = 20.0;
+  /// Low-pass of the norm and dip before the tests, s (single-sample noise is not a disturbance).
+  double mag_current_tau_s = 0.05;
+  /// Time the field must stay inside the tolerance before it is used again, s.
+  double mag_min_undisturbed_s = 0.5;
+  /// Time constant with which the reference follows an undisturbed field, s.
+  double mag_ref_tau_s = 20.0;
+  /// A field that differs from the reference but stays consistent for this long while the body
+  /// rotates becomes the new reference, s (a new room; a magnet on the case is not consistent
+  /// under rotation, so it is never accepted).
+  double mag_new_field_s = 20.0;
+  /// ... counting only the time the body turns faster than this, rad/s.
+  double mag_new_field_min_rate_rad_s = 20.0 * kDegToRad;
+  /// After this long rejected, the magnetometer is used again with its variance multiplied by
+  /// mag_rejection_factor (a bounded time without heading updates), s.
+  double mag_max_rejection_s = 60.0;
+  /// Variance factor after mag_max_rejection_s; also the rate at which the rejection budget
+  /// refills while the field is undisturbed.
+  double mag_rejection_factor = 2.0;
   double acc_holdoff_s = 0.1;  ///< accelerometer gate reopens after this long inside tolerance, s
-  double mag_holdoff_s = 1.0;  ///< magnetometer gate reopens after this long inside tolerance, s
   /// A magnetometer sample older than this at the next IMU step is dropped, s.
   double mag_max_age_s = 0.1;
   /// An IMU gap longer than this is not integrated (the step is counted as a gap), s.
@@ -81,6 +101,9 @@ struct AhrsParams {
   double seed_gyro_noise_floor_rad_s = 1e-4;  ///< lower bound on the gyro AC RMS, rad/s
   double seed_acc_noise_floor_m_s2 = 1e-3;    ///< lower bound on the accelerometer AC RMS, m/s^2
   double seed_initial_p = 1e-4;  ///< initial P diagonal (the article: "a relatively small value")
+  /// The constant-rate model's error: the largest angular acceleration expected, rad/s^2 (its
+  /// Q per step is (this * T)^2, so the state's rate follows the gyro within a sample).
+  double seed_angular_acc_rad_s2 = 100.0;
 
   // --- mekf: noise densities (set the filter's time constants: tau = density / gyro density) ---
   /// Gyro angle random walk used by the filter, rad/s/sqrt(Hz). Deliberately larger than the
@@ -88,15 +111,21 @@ struct AhrsParams {
   double gyro_noise_density_rad_s_rthz = 0.3 * kDegToRad;
   /// Gyro bias random walk, rad/s^2/sqrt(Hz) (i.e. rad/s per sqrt(s)).
   double gyro_bias_random_walk_rad_s2_rthz = 1e-4;
-  /// Gravity-direction noise density, rad*sqrt(s): tilt time constant = this / gyro density
-  /// (3 s with the defaults, as vqf's tauAcc).
-  double acc_direction_noise_rad_rts = 0.9 * kDegToRad;
+  /// Gravity-direction noise density of the low-passed accelerometer, rad*sqrt(s): the filter
+  /// follows the low-pass with time constant this / gyro density (1.3 s; the low-pass itself
+  /// averages the motion over acc_lowpass_tau_s). Chosen on the BROAD recordings: 0.2-0.9 deg
+  /// changed their mean inclination error by 0.04 deg only.
+  double acc_direction_noise_rad_rts = 0.1 * kDegToRad;
+  /// Time constant of the low-pass that the accelerometer passes, in the gyro-propagated frame,
+  /// before the mekf observes gravity (see gravity_lowpass.hpp), s. 0 observes raw samples.
+  double acc_lowpass_tau_s = 3.0;
   /// Extra accelerometer noise while moving: the variance is multiplied by 1 + (dev / scale)^2
   /// with dev = | |a| - g |, m/s^2.
   double acc_dynamic_scale_m_s2 = 0.3;
   /// Heading noise density of the magnetometer, rad*sqrt(s): heading time constant = this / gyro
-  /// density (9 s with the defaults, as vqf's tauMag).
-  double mag_heading_noise_rad_rts = 2.7 * kDegToRad;
+  /// density (18 s with the defaults; vqf's tauMag is 9 s). Indoor fields bend by degrees from
+  /// place to place; the gyro holds heading better than that over tens of seconds.
+  double mag_heading_noise_rad_rts = 5.4 * kDegToRad;
   /// Gyro white noise at rest for the bias pseudo-measurement, rad/s/sqrt(Hz).
   double rest_gyro_noise_density_rad_s_rthz = 0.05 * kDegToRad;
   /// A rest sample is used for the bias only if |gyro - bias| is within this many sigma (sample
@@ -109,6 +138,9 @@ struct AhrsParams {
   double mekf_initial_heading_std_rad = 3.0 * kDegToRad;
   double mekf_initial_bias_std_rad_s = 0.2 * kDegToRad;    ///< after a static alignment, rad/s
   double mekf_unaligned_bias_std_rad_s = 1.0 * kDegToRad;  ///< after the alignment timeout, rad/s
+
+  /// Every field equal (a live parameter change needs a new Ahrs only if this is false).
+  bool operator==(const AhrsParams&) const = default;
 };
 
 }  // namespace sins::ahrs

@@ -56,9 +56,14 @@ void mekfUpdateGravity(MekfState& s, const Eigen::Vector3d& acc_body, const Eige
   applyUpdate<3>(s, H, innovation, Eigen::Matrix3d::Identity() * var);
 }
 
-HeadingUpdate mekfUpdateHeading(MekfState& s, const Eigen::Vector3d& mag_body,
-                                const Eigen::Vector3d& mag_ref_nav, const Eigen::Vector3d& up_nav,
-                                double var, double max_innovation_rad) {
+namespace {
+
+/// e and its Jacobian H (1x6): e = angle that rotates the reference onto the measured field about
+/// up. If the estimate is rotated by eps about up (C = Rz(eps) C_true) then e = eps; with
+/// C_true = C exp(dtheta), eps = -up^T C dtheta.
+bool headingInnovation(const MekfState& s, const Eigen::Vector3d& mag_body,
+                       const Eigen::Vector3d& mag_ref_nav, const Eigen::Vector3d& up_nav, double* e,
+                       Eigen::Matrix<double, 1, 6>* H) {
   const Eigen::Matrix3d C = s.q_nav_body.toRotationMatrix();
   const Eigen::Vector3d m_nav = C * mag_body.normalized();
   const Eigen::Vector3d r_nav = mag_ref_nav.normalized();
@@ -66,16 +71,33 @@ HeadingUpdate mekfUpdateHeading(MekfState& s, const Eigen::Vector3d& mag_body,
   const Eigen::Vector3d r_h = r_nav - r_nav.dot(up_nav) * up_nav;
   constexpr double kMinHorizontal = 0.05;  // |horizontal| of a unit field: dip < 87 deg
   if (m_h.norm() < kMinHorizontal || r_h.norm() < kMinHorizontal)
+    return false;
+  *e = std::atan2(r_h.cross(m_h).dot(up_nav), r_h.dot(m_h));
+  H->setZero();
+  H->block<1, 3>(0, 0) = -(up_nav.transpose() * C);
+  return true;
+}
+
+}  // namespace
+
+HeadingInnovation mekfHeadingInnovation(const MekfState& s, const Eigen::Vector3d& mag_body,
+                                        const Eigen::Vector3d& mag_ref_nav,
+                                        const Eigen::Vector3d& up_nav) {
+  HeadingInnovation hi;
+  Eigen::Matrix<double, 1, 6> H;
+  hi.horizontal = headingInnovation(s, mag_body, mag_ref_nav, up_nav, &hi.innovation_rad, &H);
+  if (hi.horizontal)
+    hi.predicted_var = (H * s.P * H.transpose())(0, 0);
+  return hi;
+}
+
+HeadingUpdate mekfUpdateHeading(MekfState& s, const Eigen::Vector3d& mag_body,
+                                const Eigen::Vector3d& mag_ref_nav, const Eigen::Vector3d& up_nav,
+                                double var) {
+  double e = 0.0;
+  Eigen::Matrix<double, 1, 6> H;
+  if (!headingInnovation(s, mag_body, mag_ref_nav, up_nav, &e, &H))
     return HeadingUpdate::kNoHorizontal;
-  // e = angle that rotates the reference onto the measured field about up. If the estimate is
-  // rotated by eps about up (C = Rz(eps) C_true) then e = eps; with C_true = C exp(dtheta),
-  // eps = -up^T C dtheta.
-  const double e = std::atan2(r_h.cross(m_h).dot(up_nav), r_h.dot(m_h));
-  Eigen::Matrix<double, 1, 6> H = Eigen::Matrix<double, 1, 6>::Zero();
-  H.block<1, 3>(0, 0) = -(up_nav.transpose() * C);
-  const double heading_var = (H * s.P * H.transpose())(0, 0);
-  if (std::abs(e) > std::max(max_innovation_rad, 3.0 * std::sqrt(heading_var)))
-    return HeadingUpdate::kRejectedInnovation;
   Eigen::Matrix<double, 1, 1> innovation;
   innovation << e;  // z - h(0), with h(dtheta) = H dtheta
   Eigen::Matrix<double, 1, 1> R;

@@ -26,15 +26,25 @@ void mekfPredict(MekfState& s, const Eigen::Vector3d& omega_rad_s, double dt_s, 
 void mekfUpdateGravity(MekfState& s, const Eigen::Vector3d& acc_body, const Eigen::Vector3d& up_nav,
                        double var);
 
-enum class HeadingUpdate { kUsed, kNoHorizontal, kRejectedInnovation };
+enum class HeadingUpdate { kUsed, kNoHorizontal };
+
+/// The magnetometer's heading innovation before an update.
+struct HeadingInnovation {
+  bool horizontal = false;    ///< both horizontal parts long enough to define a heading
+  double innovation_rad = 0;  ///< measured minus predicted heading about up
+  double predicted_var = 0;   ///< variance of the predicted heading (rad^2), without R
+};
+
+HeadingInnovation mekfHeadingInnovation(const MekfState& s, const Eigen::Vector3d& mag_body,
+                                        const Eigen::Vector3d& mag_ref_nav,
+                                        const Eigen::Vector3d& up_nav);
 
 /// Heading from the magnetometer: the yaw angle between the horizontal part of C * mag_body and
 /// that of mag_ref_nav, about up_nav; variance var (rad^2). Not applied if either horizontal part
-/// is too small to define a heading, or if |innovation| exceeds max(max_innovation_rad,
-/// 3 sigma of the predicted heading) (a disturbance that keeps |m| and the dip angle).
+/// is too small to define a heading.
 HeadingUpdate mekfUpdateHeading(MekfState& s, const Eigen::Vector3d& mag_body,
                                 const Eigen::Vector3d& mag_ref_nav, const Eigen::Vector3d& up_nav,
-                                double var, double max_innovation_rad);
+                                double var);
 
 /// At rest: the bias-compensated rate is zero, so gyro_meas is a measurement of the bias with
 /// variance var ((rad/s)^2) per axis.

@@ -27,7 +27,8 @@ double UnchangedRun::update(double t_s, const Eigen::Vector3d& x, double thresho
     }
   }
   if (count == 0) {
-    start_t_s = t_s;
+    start_t_s = std::isfinite(first_run_start_t_s) ? std::min(t_s, first_run_start_t_s) : t_s;
+    first_run_start_t_s = std::numeric_limits<double>::quiet_NaN();
     sum.setZero();
     first = x;
   }
@@ -56,6 +57,11 @@ void DeadReckoning::reset() {
     case InitialSpecificForce::kExternal:
       break;
   }
+}
+
+void DeadReckoning::assumeStillSince(double t_s) {
+  state_.acc_run.first_run_start_t_s = t_s;
+  state_.vel_run.first_run_start_t_s = t_s;
 }
 
 void DeadReckoning::setInitialSpecificForce(const Eigen::Vector3d& acc_nav0_m_s2,

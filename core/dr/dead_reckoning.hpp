@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <deque>
+#include <limits>
 
 #include "core/dr/baseline_estimator.hpp"
 #include "core/dr/dead_reckoning_params.hpp"
@@ -42,6 +43,9 @@ struct UnchangedRun {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   Eigen::Vector3d first = Eigen::Vector3d::Zero();
   int count = 0;
+  /// If set, the first run starts at this earlier time (the signal is known to have been
+  /// unchanged since then, e.g. the still window the AHRS aligned on); NaN: at its first sample.
+  double first_run_start_t_s = std::numeric_limits<double>::quiet_NaN();
 
   /// Adds x at t_s; returns how long (s) the signal has been unchanged.
   double update(double t_s, const Eigen::Vector3d& x, double threshold,
@@ -122,6 +126,10 @@ class DeadReckoning {
   /// Sets a_n0 of eq. 14 explicitly (e.g. from the AHRS alignment), ending any averaging.
   /// If a_n0 was measured (so it holds the accelerometer bias), pass the attitude it was measured
   /// at; zero means a_n0 is pure gravity (Earth frames). Only BaselineModel::kBodyBias uses it.
+  /// The body is known to have been still since t_s (the AHRS aligned on a still window that
+  /// began then): the "unchanged" rules count from t_s instead of from the first sample, so a
+  /// still body gets its ZUPT from the start, not after acc_unchanged_duration_s.
+  void assumeStillSince(double t_s);
   void setInitialSpecificForce(const Eigen::Vector3d& acc_nav0_m_s2,
                                const Eigen::Matrix3d& C_ref_nav_body = Eigen::Matrix3d::Zero());
   /// Back to the start: zero velocity, position and distance; a_n0 estimated again (if so set).

@@ -3,47 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/dr/noise_thresholds.hpp"
 #include "core/dr/profile.hpp"
 
 namespace sins::pipeline {
-namespace {
-
-/// AHRS settings that define the navigation frame or its alignment: changing one needs a new
-/// alignment. (Every other AHRS field also needs a new Ahrs, whose state cannot be carried over.)
-bool sameAhrsParams(const ahrs::AhrsParams& a, const ahrs::AhrsParams& b) {
-  return a.mode == b.mode && a.frame == b.frame && a.declination_rad == b.declination_rad &&
-         a.use_magnetometer == b.use_magnetometer &&
-         a.alignment_duration_s == b.alignment_duration_s &&
-         a.alignment_timeout_s == b.alignment_timeout_s &&
-         a.rest_gyro_threshold_rad_s == b.rest_gyro_threshold_rad_s &&
-         a.rest_acc_threshold_m_s2 == b.rest_acc_threshold_m_s2 &&
-         a.rest_min_duration_s == b.rest_min_duration_s &&
-         a.rest_filter_tau_s == b.rest_filter_tau_s && a.gates_enabled == b.gates_enabled &&
-         a.acc_norm_tolerance_m_s2 == b.acc_norm_tolerance_m_s2 &&
-         a.mag_norm_tolerance_uT == b.mag_norm_tolerance_uT &&
-         a.dip_tolerance_rad == b.dip_tolerance_rad &&
-         a.mag_innovation_tolerance_rad == b.mag_innovation_tolerance_rad &&
-         a.mag_innovation_timeout_s == b.mag_innovation_timeout_s &&
-         a.acc_holdoff_s == b.acc_holdoff_s && a.mag_holdoff_s == b.mag_holdoff_s &&
-         a.mag_max_age_s == b.mag_max_age_s && a.max_imu_gap_s == b.max_imu_gap_s &&
-         a.gn_max_iterations == b.gn_max_iterations && a.gn_tolerance_rad == b.gn_tolerance_rad &&
-         a.seed_gyro_noise_floor_rad_s == b.seed_gyro_noise_floor_rad_s &&
-         a.seed_acc_noise_floor_m_s2 == b.seed_acc_noise_floor_m_s2 &&
-         a.seed_initial_p == b.seed_initial_p &&
-         a.gyro_noise_density_rad_s_rthz == b.gyro_noise_density_rad_s_rthz &&
-         a.gyro_bias_random_walk_rad_s2_rthz == b.gyro_bias_random_walk_rad_s2_rthz &&
-         a.acc_direction_noise_rad_rts == b.acc_direction_noise_rad_rts &&
-         a.acc_dynamic_scale_m_s2 == b.acc_dynamic_scale_m_s2 &&
-         a.mag_heading_noise_rad_rts == b.mag_heading_noise_rad_rts &&
-         a.rest_gyro_noise_density_rad_s_rthz == b.rest_gyro_noise_density_rad_s_rthz &&
-         a.rest_bias_gate_sigma == b.rest_bias_gate_sigma &&
-         a.mekf_initial_tilt_std_rad == b.mekf_initial_tilt_std_rad &&
-         a.mekf_initial_heading_std_rad == b.mekf_initial_heading_std_rad &&
-         a.mekf_initial_bias_std_rad_s == b.mekf_initial_bias_std_rad_s &&
-         a.mekf_unaligned_bias_std_rad_s == b.mekf_unaligned_bias_std_rad_s;
-}
-
-}  // namespace
 
 FusionPipeline::FusionPipeline(const PipelineParams& params)
     : params_(params), ahrs_(effectiveAhrsParams(params)), dr_(effectiveDrParams(params)) {}
@@ -62,15 +25,31 @@ dr::DeadReckoningParams FusionPipeline::effectiveDrParams(const PipelineParams& 
 
 void FusionPipeline::startDr(const ahrs::AhrsOutput& aligned_output) {
   const ahrs::AhrsState& s = ahrs_.state();
+  dr_ = dr::DeadReckoning(alignedDrParams());
   // What the accelerometer read at rest, seen in the navigation frame (bias and scale error
   // included, as eq. 14 wants); the alignment attitude is the bias model's reference.
   acc_nav0_m_s2_ = s.gravity_ref_m_s2 * s.up_nav;
   C_ref_nav_body_ = aligned_output.C_nav_body;
   dr_.setInitialSpecificForce(acc_nav0_m_s2_, C_ref_nav_body_);
+  if (s.aligned_at_rest)  // the alignment window was still: so is the body at the DR's start
+    dr_.assumeStillSince(aligned_output.t_s - params_.ahrs.alignment_duration_s);
   dr_started_ = true;
   level_ = false;  // the level-platform test starts at the next sample
   tilt_rate_lp_rad_s_ = 0.0;
   suspended_ = false;
+  pushed_ = false;
+  ride_ = false;
+}
+
+dr::DeadReckoningParams FusionPipeline::alignedDrParams() const {
+  const ahrs::AhrsState& s = ahrs_.state();
+  if (!params_.thresholds_from_measured_noise || !s.aligned_at_rest)
+    return effectiveDrParams(params_);
+  dr::MeasuredImuNoise n;
+  n.acc_sigma_m_s2 = s.acc_ac_rms_m_s2.maxCoeff();
+  n.gyro_sigma_rad_s = s.gyro_ac_rms_rad_s.maxCoeff();
+  n.sample_interval_s = s.imu_sample_interval_s;
+  return dr::withMeasuredNoise(effectiveDrParams(params_), n);
 }
 
 bool FusionPipeline::onLevelPlatform(const ImuSample& imu) {
@@ -106,7 +85,31 @@ bool FusionPipeline::suspendAccelerometer(const ImuSample& imu) {
       !dr_started_)
     return false;
   const bool level = onLevelPlatform(imu);  // updated every sample, moving or not
-  const bool moving = !last_dr_.zupt;
+  // Pushed: no ZUPT and a horizontal acceleration the accelerometer would take for tilt. A still
+  // (or vibrating) body has none, so it keeps its gravity reference through a late ZUPT; a
+  // steady-speed ride has none either, and there the accelerometer does see gravity alone.
+  const Eigen::Vector3d& up_nav = ahrs_.state().up_nav;
+  const Eigen::Vector3d acc_nav = dr_.state().acc_smoothed_m_s2;
+  const double acc_horizontal = (acc_nav - acc_nav.dot(up_nav) * up_nav).norm();
+  // The DR's "unchanged" band is that signal's noise band (raised to the measured noise).
+  const double threshold =
+      std::max(params_.suspension_min_acc_m_s2, dr_.params().acc_unchanged_threshold_m_s2);
+  const bool pushed = !last_dr_.zupt && acc_horizontal > threshold;
+  if (pushed && !pushed_)
+    pushed_since_s_ = imu.t_s;
+  pushed_ = pushed;
+  // A tap or the start of a hand's movement is shorter than a push.
+  if (pushed && imu.t_s - pushed_since_s_ >= params_.suspension_min_push_s)
+    ride_ = true;
+  // A ride lasts until the next stop: the ZUPT, or the AHRS's rest test without a push's
+  // acceleration (a still body whose ZUPT is late). Turning or speeding up, it goes on.
+  const ahrs::AhrsState& a = ahrs_.state();
+  const bool resting =
+      a.rest_candidate && imu.t_s - a.rest_since_s >= params_.suspension_release_rest_s;
+  if (last_dr_.zupt ||
+      (resting && !pushed && last_dr_.vel_nav_m_s.norm() < params_.suspension_min_speed_m_s))
+    ride_ = false;
+  const bool moving = ride_;
   bool suspend = moving && level;
   if (moving && !level)
     ++counters_.acc_off_platform;
@@ -138,8 +141,13 @@ FusionSample FusionPipeline::processImu(const ImuSample& imu) {
   if (out.ahrs.aligned && !dr_started_)
     startDr(out.ahrs);
   out.dr_active = dr_started_;
-  if (!dr_started_)
+  if (!dr_started_) {
+    // The AHRS aligns on a still window: the DR holds zero velocity until it starts.
+    out.dr.t_s = imu.t_s;
+    out.dr.zupt = true;
+    out.dr.zupt_rules = dr::kZuptAligning;
     return out;
+  }
   const Eigen::Vector3d gyro_rad_s = imu.gyro_body_rad_s - out.ahrs.gyro_bias_rad_s;
   out.dr = dr_.update(imu.t_s, out.ahrs.C_nav_body, imu.acc_body_m_s2, gyro_rad_s);
   if (out.dr.status != dr::InputStatus::kOk) {
@@ -163,9 +171,10 @@ void FusionPipeline::processMag(const MagSample& raw_mag) {
 }
 
 void FusionPipeline::setParams(const PipelineParams& params) {
-  const bool ahrs_changed =
-      !sameAhrsParams(effectiveAhrsParams(params), effectiveAhrsParams(params_));
-  const bool dr_changed = !dr::sameParams(effectiveDrParams(params), effectiveDrParams(params_));
+  const bool ahrs_changed = effectiveAhrsParams(params) != effectiveAhrsParams(params_);
+  const bool dr_changed =
+      !dr::sameParams(effectiveDrParams(params), effectiveDrParams(params_)) ||
+      params.thresholds_from_measured_noise != params_.thresholds_from_measured_noise;
   params_ = params;
   if (ahrs_changed) {
     ahrs_ = ahrs::Ahrs(effectiveAhrsParams(params_));
@@ -174,7 +183,7 @@ void FusionPipeline::setParams(const PipelineParams& params) {
     last_dr_ = {};
     ++counters_.reinitialisations;
   } else if (dr_changed) {
-    dr_ = dr::DeadReckoning(effectiveDrParams(params_));
+    dr_ = dr::DeadReckoning(dr_started_ ? alignedDrParams() : effectiveDrParams(params_));
     last_dr_ = {};
     if (dr_started_)
       dr_.setInitialSpecificForce(acc_nav0_m_s2_, C_ref_nav_body_);

@@ -18,6 +18,7 @@
 #include "core/ahrs/ahrs.hpp"
 #include "core/calib/mag_calibration.hpp"
 #include "core/dr/dead_reckoning.hpp"
+#include "core/dr/noise_thresholds.hpp"
 #include "core/types/samples.hpp"
 
 namespace sins::pipeline {
@@ -43,6 +44,23 @@ struct PipelineParams {
   /// false: the AHRS sees the raw accelerometer (its own |a| gate and dynamic weighting only).
   /// The seed filter always gets the raw accelerometer (the article's loose coupling).
   bool suspend_acc_while_moving = true;
+  /// Raise the DR's noise-dependent bands (ZUPT rules, detector sigmas) to what the noise measured
+  /// during the AHRS alignment needs (core/dr/noise_thresholds.hpp); the profile's values stay the
+  /// floor. false: the profile's values as they are.
+  bool thresholds_from_measured_noise = true;
+  /// Horizontal acceleration (the DR's smoothed a_n) above which a sample without ZUPT is a push,
+  /// m/s^2 (at least the DR's "unchanged" band). 0.1 m/s^2 taken for gravity would tilt the
+  /// AHRS by 0.6 deg; a still or vibrating body, or a steady-speed ride, stays below it.
+  double suspension_min_acc_m_s2 = 0.1;
+  /// That acceleration must last this long, s: taps and the first instant of a hand's movement
+  /// do not suspend the accelerometer (the gravity low-pass keeps them out of the tilt).
+  double suspension_min_push_s = 0.1;
+  /// A ride also ends, before its ZUPT, when the AHRS's rest test has held this long, s, without
+  /// a push's acceleration and below suspension_min_speed_m_s (a still body whose ZUPT is late;
+  /// a coasting chair decelerates too gently for the acceleration test but keeps its speed).
+  double suspension_release_rest_s = 0.25;
+  /// See suspension_release_rest_s, m/s.
+  double suspension_min_speed_m_s = 0.05;
   /// Longest suspension, s: a body that never stops (or a DR that misses its stops) gets the
   /// accelerometer back after this, so the tilt cannot drift without bound.
   double max_acc_suspension_s = 10.0;
@@ -121,6 +139,9 @@ class FusionPipeline {
   static ahrs::AhrsParams effectiveAhrsParams(const PipelineParams& p);
   static dr::DeadReckoningParams effectiveDrParams(const PipelineParams& p);
   void startDr(const ahrs::AhrsOutput& aligned_output);
+  /// The DR parameters once the AHRS is aligned: the profile's, with the noise-dependent bands
+  /// raised to the noise the alignment measured (thresholds_from_measured_noise).
+  dr::DeadReckoningParams alignedDrParams() const;
   /// Updates the level-platform test with the previous attitude and this gyro sample; true
   /// once it has held for the hold-off.
   bool onLevelPlatform(const ImuSample& imu);
@@ -139,6 +160,9 @@ class FusionPipeline {
   bool level_ = false;               ///< the level-platform test held at the previous sample
   bool suspended_ = false;           ///< the accelerometer was suspended at the previous sample
   double suspended_since_s_ = 0.0;   ///< start of the current suspension
+  bool pushed_ = false;              ///< the previous sample had a push's acceleration
+  double pushed_since_s_ = 0.0;      ///< start of the current push
+  bool ride_ = false;                ///< pushed since the last stop
   PipelineCounters counters_;
 };
 

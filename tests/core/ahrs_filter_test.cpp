@@ -87,7 +87,12 @@ TEST(AhrsMekf, LearnsGyroBiasAndTracksRotation) {
   for (auto& s : imu)
     if (s.t_s < 2.5)
       s.gyro_body_rad_s -= c.gyro_bias_rad_s;
-  Ahrs a(params(AhrsMode::kMekf, NavFrame::kEnu));
+  AhrsParams ap = params(AhrsMode::kMekf, NavFrame::kEnu);
+  // The gravity low-pass delays the tilt error by about tau; turning at 0.6 rad/s the whole
+  // time, the default 3 s would point the learned bias 100 deg off (core/ahrs/README.md): this
+  // test learns it with a low-pass short against the turn.
+  ap.acc_lowpass_tau_s = 1.0;
+  Ahrs a(ap);
   const auto out = test::runAhrs(a, imu, rec.mag);
   const auto e = test::attitudeErrors(out, rec.truth, 60.0);
   // A turn-on bias change of ~0.4 deg/s hidden from the alignment is learned while moving.

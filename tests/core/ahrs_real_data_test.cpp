@@ -101,7 +101,7 @@ TEST_P(AhrsRealData, FusionSensorDataRunsWithoutNaN) {
   const AhrsOutput& last = ahrs.state().last_output;
   std::printf(
       "[ahrs] fusion_sensor_data.csv %s: %llu IMU, %llu mag samples (max rate %.0f deg/s); acc "
-      "used %llu rejected %llu; mag used %llu, rejected norm %llu dip %llu innovation %llu "
+      "used %llu rejected %llu; mag used %llu, rejected norm %llu dip %llu new-reference %llu "
       "hold-off %llu no-acc %llu stale %llu; rest %llu; bias (%.3f %.3f %.3f) deg/s; final rpy "
       "(%.1f %.1f %.1f) deg\n",
       toString(p.mode), static_cast<unsigned long long>(k.imu_samples),
@@ -110,7 +110,7 @@ TEST_P(AhrsRealData, FusionSensorDataRunsWithoutNaN) {
       static_cast<unsigned long long>(k.mag_used),
       static_cast<unsigned long long>(k.mag_rejected_norm),
       static_cast<unsigned long long>(k.mag_rejected_dip),
-      static_cast<unsigned long long>(k.mag_rejected_innovation),
+      static_cast<unsigned long long>(k.mag_new_reference),
       static_cast<unsigned long long>(k.mag_holdoff),
       static_cast<unsigned long long>(k.mag_unused_no_acc),
       static_cast<unsigned long long>(k.mag_stale), static_cast<unsigned long long>(k.rest_samples),

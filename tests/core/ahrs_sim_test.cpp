@@ -177,6 +177,8 @@ struct MagnetCase {
   AhrsMode mode;
   const char* name;
   Eigen::Vector3d field_body_uT;
+  /// mag_innovation_tolerance_rad in degrees (0: the default, off).
+  double innovation_tolerance_deg = 0.0;
 };
 
 class AhrsSimMagnet : public ::testing::TestWithParam<MagnetCase> {};
@@ -190,6 +192,7 @@ TEST_P(AhrsSimMagnet, GatesKeepHeadingWithin3Degrees) {
   const sim::Recording rec = record("chair-circle", 50.0, {magnet});
   ASSERT_TRUE(rec.ok) << rec.error;
   AhrsParams p = paramsFor(c.mode, NavFrame::kEnu);
+  p.mag_innovation_tolerance_rad = c.innovation_tolerance_deg * kDegToRad;
   const SimRun gated = runOnRecording(rec, p);
   p.gates_enabled = false;
   const SimRun open = runOnRecording(rec, p);
@@ -227,8 +230,10 @@ INSTANTIATE_TEST_SUITE_P(
         // Changes |m| by > 10 uT at every heading: the article's norm test catches it.
         MagnetCase{AhrsMode::kSeed, "norm-changing", Eigen::Vector3d(12.0, 0.0, -16.0)},
         MagnetCase{AhrsMode::kMekf, "norm-changing", Eigen::Vector3d(12.0, 0.0, -16.0)},
-        // Horizontal, nearly keeps |m| and dip at some headings: only the gyro can tell.
-        MagnetCase{AhrsMode::kMekf, "horizontal", Eigen::Vector3d(0.0, 20.0, 0.0)}),
+        // Horizontal, nearly keeps |m| and dip at some headings: only the gyro can tell, with
+        // the heading-innovation test (off by default: on the BROAD recordings it costs 0.24 deg
+        // of mean total error, see core/ahrs/README.md).
+        MagnetCase{AhrsMode::kMekf, "horizontal", Eigen::Vector3d(0.0, 20.0, 0.0), 5.0}),
     [](const auto& info) {
       return std::string(toString(info.param.mode)) + "_" +
              (info.param.field_body_uT.z() != 0.0 ? "norm_changing" : "horizontal");

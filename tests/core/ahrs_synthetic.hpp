@@ -55,16 +55,21 @@ inline SynthRecording synthesize(const SynthConfig& c) {
   const int n = static_cast<int>(c.duration_s * c.imu_rate_hz);
   for (int i = 0; i < n; ++i) {
     const double t = i * dt;
+    // A MEMS gyro sample is the rate averaged over the interval that ends at its time stamp
+    // (filtered and decimated inside the sensor), as the AHRS assumes.
+    Eigen::Vector3d omega_mean = c.omega_body(t);
     if (i > 0) {
+      omega_mean.setZero();
       for (int k = 0; k < substeps; ++k) {  // midpoint integration of the exact rate
         const double tm = t - dt + (k + 0.5) * dt / substeps;
         q = (q * quatFromRotationVector(c.omega_body(tm) * dt / substeps)).normalized();
+        omega_mean += c.omega_body(tm) / substeps;
       }
     }
     const Eigen::Matrix3d C = q.toRotationMatrix();
     ImuSample s;
     s.t_s = t;
-    s.gyro_body_rad_s = c.omega_body(t) + c.gyro_bias_rad_s + noise(c.gyro_noise_rad_s);
+    s.gyro_body_rad_s = omega_mean + c.gyro_bias_rad_s + noise(c.gyro_noise_rad_s);
     s.acc_body_m_s2 =
         C.transpose() * Eigen::Vector3d(0, 0, kStandardGravity_m_s2) + noise(c.acc_noise_m_s2);
     r.imu.push_back(s);

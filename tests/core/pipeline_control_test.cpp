@@ -223,7 +223,10 @@ TEST(PipelineControl, PushSuspendsTheAccelerometerSoTheTiltStaysLevel) {
       }
     }
     if (suspend) {
-      EXPECT_GT(suspended_cycles, 0.8 * 3.0 / kDt);  // from the DR's first moving sample on
+      // While the push's acceleration exceeds suspension_min_acc_m_s2 (0.8 sin^2 > 0.1 over
+      // 77 % of it), after suspension_min_push_s.
+      const double pushed_s = (1.0 - 2.0 * std::asin(std::sqrt(0.1 / 0.8)) / kPi) * 3.0;
+      EXPECT_GT(suspended_cycles, 0.9 * (pushed_s - params.suspension_min_push_s) / kDt);
       EXPECT_EQ(p.counters().acc_suspended, suspended_cycles);
       EXPECT_EQ(p.ahrs().counters().acc_suspended, suspended_cycles);
       EXPECT_LT(max_tilt_rad, 0.05 * kDegToRad);

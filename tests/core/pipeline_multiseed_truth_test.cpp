@@ -47,8 +47,8 @@ TEST_F(PipelineMultiSeedTruth, CalibrationTumbleMekfBelowBarOnEverySeed) {
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     const auto e = runSeed("calibration-tumble", seed);
     EXPECT_LT(e.attitude_rms_deg, kMekfBarDeg) << "seed " << seed;
-    // Handled, not riding a floor: the DR's "moving" samples are mostly off the platform.
-    EXPECT_GT(e.counters.acc_off_platform, 2 * e.counters.acc_suspended) << "seed " << seed;
+    // Handled, not riding a floor: the accelerometer is (almost) never suspended.
+    EXPECT_LT(e.counters.acc_suspended, e.counters.imu_samples / 100) << "seed " << seed;
   }
 }
 

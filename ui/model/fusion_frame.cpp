@@ -13,7 +13,9 @@ const char* gateStateText(GateState state) {
     case GateState::kRejectedDip:
       return "rejected: dip angle";
     case GateState::kRejectedInnovation:
-      return "rejected: innovation";
+      return "rejected: heading disagrees with the gyro";
+    case GateState::kNoHeading:
+      return "unused: field nearly vertical";
     case GateState::kRejectedRecovering:
       return "held off: recovering";
     case GateState::kSuspendedMotion:

@@ -16,7 +16,8 @@ enum class GateState : std::uint8_t {
   kUsed,                ///< the update was applied
   kRejectedMagnitude,   ///< |a| too far from g, or |m| too far from the reference field
   kRejectedDip,         ///< magnetic dip angle outside the tolerance
-  kRejectedInnovation,  ///< innovation larger than the gate
+  kRejectedInnovation,  ///< heading disagrees with the gyro-propagated heading
+  kNoHeading,           ///< magnetometer valid, but the field is (nearly) vertical: no heading
   kRejectedRecovering,  ///< held off while recovering after a long rejection
   kSuspendedMotion,     ///< accelerometer: not used while the dead reckoning reports a push
 };

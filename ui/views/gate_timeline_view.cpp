@@ -20,6 +20,8 @@ QColor colourOf(GateState state) {
       return palette::dip();
     case GateState::kRejectedInnovation:
       return palette::innovation();
+    case GateState::kNoHeading:
+      return palette::innovation().lighter(150);
     case GateState::kRejectedRecovering:
       return palette::recovering();
     case GateState::kSuspendedMotion:
@@ -33,8 +35,8 @@ QColor colourOf(GateState state) {
 QString legendHtml() {
   QStringList items;
   for (GateState s : {GateState::kUsed, GateState::kRejectedMagnitude, GateState::kRejectedDip,
-                      GateState::kRejectedInnovation, GateState::kRejectedRecovering,
-                      GateState::kSuspendedMotion})
+                      GateState::kRejectedInnovation, GateState::kNoHeading,
+                      GateState::kRejectedRecovering, GateState::kSuspendedMotion})
     items << QStringLiteral("<span style='color:%1'>■</span>&nbsp;%2")
                  .arg(colourOf(s).name(), QString::fromUtf8(gateStateText(s)));
   items << QStringLiteral("<span style='color:%1'>■</span>&nbsp;ZUPT").arg(palette::zupt().name());

@@ -89,6 +89,8 @@ GateState toGateState(ahrs::GateDecision d) {
       return GateState::kRejectedDip;
     case GateDecision::kRejectedInnovation:
       return GateState::kRejectedInnovation;
+    case GateDecision::kNoHorizontal:
+      return GateState::kNoHeading;
     case GateDecision::kHoldOff:
       return GateState::kRejectedRecovering;
     case GateDecision::kSuspendedMotion:

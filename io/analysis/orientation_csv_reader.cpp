@@ -1,0 +1,112 @@
+#include "io/analysis/orientation_csv_reader.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <string_view>
+
+namespace sins::io {
+namespace {
+
+std::vector<std::string_view> splitCells(std::string_view line) {
+  std::vector<std::string_view> cells;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    std::string_view cell =
+        line.substr(start, comma == std::string_view::npos ? line.npos : comma - start);
+    while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' '))
+      cell.remove_suffix(1);
+    while (!cell.empty() && cell.front() == ' ')
+      cell.remove_prefix(1);
+    cells.push_back(cell);
+    if (comma == std::string_view::npos)
+      return cells;
+    start = comma + 1;
+  }
+}
+
+/// Parses a number; "nan" (any case) is NaN. False if the cell is not a number.
+bool parseNumber(std::string_view cell, double* value) {
+  if (cell.empty())
+    return false;
+  const std::string text(cell);
+  char* end = nullptr;
+  *value = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size();
+}
+
+}  // namespace
+
+OrientationCsvRead readOrientationCsv(const std::string& path) {
+  OrientationCsvRead r;
+  std::ifstream in(path);
+  if (!in) {
+    r.error = "cannot open " + path;
+    return r;
+  }
+  std::string line;
+  if (!std::getline(in, line)) {
+    r.error = path + ": empty file (a header row t,qw,qx,qy,qz is needed)";
+    return r;
+  }
+  const auto header = splitCells(line);
+  constexpr std::array<std::string_view, 5> kNames{"t", "qw", "qx", "qy", "qz"};
+  std::array<std::size_t, 5> col{};
+  for (std::size_t k = 0; k < kNames.size(); ++k) {
+    col[k] = header.size();
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == kNames[k])
+        col[k] = i;
+    if (col[k] == header.size()) {
+      r.error = path + ": no column '" + std::string(kNames[k]) +
+                "' in the header (t,qw,qx,qy,qz needed)";
+      return r;
+    }
+  }
+  std::size_t movement_col = header.size();
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == "movement")
+      movement_col = i;
+  r.has_movement = movement_col < header.size();
+
+  std::size_t line_no = 1;
+  auto bad = [&] {
+    if (r.bad_rows++ == 0)
+      r.first_bad_line = line_no;
+  };
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line == "\r")
+      continue;
+    const auto cells = splitCells(line);
+    std::array<double, 5> v{};
+    bool parsed = true;
+    for (std::size_t k = 0; k < col.size() && parsed; ++k)
+      parsed = col[k] < cells.size() && parseNumber(cells[col[k]], &v[k]);
+    double movement = 1.0;
+    if (parsed && r.has_movement)
+      parsed = movement_col < cells.size() && parseNumber(cells[movement_col], &movement);
+    if (!parsed || !std::isfinite(v[0]) || (!r.rows.empty() && v[0] <= r.rows.back().t_s)) {
+      bad();
+      continue;
+    }
+    OrientationRow row;
+    row.t_s = v[0];
+    const Quat q(v[1], v[2], v[3], v[4]);
+    row.finite = q.coeffs().allFinite() && q.norm() > 0.5 && q.norm() < 1.5;
+    if (row.finite)
+      row.q_nav_body = q.normalized();
+    row.moving = movement != 0.0;
+    r.rows.push_back(row);
+  }
+  if (r.rows.empty()) {
+    r.error = path + ": no readable rows";
+    return r;
+  }
+  r.ok = true;
+  return r;
+}
+
+}  // namespace sins::io
