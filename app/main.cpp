@@ -17,6 +17,7 @@
 #include "ui/main_window.hpp"
 #include "ui/panels/connection_bar.hpp"
 #include "ui/panels/status_panel.hpp"
+#include "ui/plot/plot_export.hpp"
 #include "ui/worker/worker_thread.hpp"
 
 namespace {
@@ -156,8 +157,9 @@ int main(int argc, char** argv) {
   if (quit_after_s >= 0.0) {
     QTimer::singleShot(static_cast<int>(quit_after_s * 1000.0), &window, [&] {
       int code = 0;
-      if (!screenshot.isEmpty() && !window.grab().save(screenshot)) {
-        QTextStream(stderr) << "sins-studio: cannot write the screenshot " << screenshot << "\n";
+      QString error;
+      if (!screenshot.isEmpty() && !sins::ui::plot::saveWidgetPng(&window, screenshot, &error)) {
+        QTextStream(stderr) << "sins-studio: screenshot: " << error << "\n";
         code = 1;
       }
       QTextStream(stdout) << QStringLiteral(

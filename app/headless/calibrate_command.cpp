@@ -113,9 +113,10 @@ int runCalibrate(const QStringList& args) {
     return fail(kCommand, "fit failed: " + r.error);
 
   CalibrationOutputs outputs{parser.value(out), parser.value(c_header), parser.value(ini)};
-  error = writeCalibrationFiles(r, static_cast<std::uint16_t>(cc), outputs);
-  if (!error.empty())
-    return fail(kCommand, error);
+  io::OutputTransaction files;
+  addCalibrationFiles(files, r, static_cast<std::uint16_t>(cc), outputs);
+  if (!files.commit())
+    return fail(kCommand, files.error());
 
   QTextStream cout(stdout);
   cout << "input: " << input_options.inputPath(parser) << " (" << inputFormatName(in.format) << ", "

@@ -1,11 +1,8 @@
 #include "app/headless/calibrate_report.hpp"
 
-#include <QFile>
-
 #include <cmath>
 #include <cstdio>
 
-#include "app/headless/command_support.hpp"
 #include "io/calib/mag_calibration_file.hpp"
 
 namespace sins::headless {
@@ -50,32 +47,14 @@ std::string calibrationReport(const calib::MagCalibrationResult& r) {
   return s;
 }
 
-std::string writeCalibrationFiles(const calib::MagCalibrationResult& r, std::uint16_t cycle_count,
-                                  const CalibrationOutputs& out) {
+void addCalibrationFiles(io::OutputTransaction& files, const calib::MagCalibrationResult& r,
+                         std::uint16_t cycle_count, const CalibrationOutputs& out) {
   const io::MagCalibrationRecord record = io::makeMagCalibrationRecord(r, cycle_count);
-  // All texts first, then the files: a failure part-way removes what this call wrote.
-  struct Item {
-    QString path;
-    std::string text;
-  };
-  std::vector<Item> items{{out.json, io::magCalibrationToJson(record)}};
+  files.add(out.json).write(io::magCalibrationToJson(record));
   if (!out.c_header.isEmpty())
-    items.push_back({out.c_header, io::magCalibrationToCHeader(record)});
+    files.add(out.c_header).write(io::magCalibrationToCHeader(record));
   if (!out.ini.isEmpty())
-    items.push_back({out.ini, io::magCalibrationToIni(record)});
-  std::vector<QString> written;
-  for (const Item& item : items) {
-    const bool existed = QFile::exists(item.path);
-    const std::string error = writeWholeFile(item.path, item.text);
-    if (!error.empty()) {
-      for (const QString& p : written)
-        QFile::remove(p);
-      return error;
-    }
-    if (!existed)
-      written.push_back(item.path);
-  }
-  return {};
+    files.add(out.ini).write(io::magCalibrationToIni(record));
 }
 
 }  // namespace sins::headless

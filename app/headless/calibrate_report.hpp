@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/calib/mag_calibration.hpp"
+#include "io/file/output_transaction.hpp"
 
 namespace sins::headless {
 
@@ -20,9 +21,9 @@ struct CalibrationOutputs {
 /// Human-readable metrics and verdict (several lines, each ending in '\n').
 std::string calibrationReport(const calib::MagCalibrationResult& r);
 
-/// Writes every requested file (each atomically). Empty string on success, else the reason; on
-/// failure no file of this call is left behind.
-std::string writeCalibrationFiles(const calib::MagCalibrationResult& r, std::uint16_t cycle_count,
-                                  const CalibrationOutputs& out);
+/// Adds every requested file to `files`; they are written, all or nothing, when the caller
+/// commits the transaction together with its other outputs.
+void addCalibrationFiles(io::OutputTransaction& files, const calib::MagCalibrationResult& r,
+                         std::uint16_t cycle_count, const CalibrationOutputs& out);
 
 }  // namespace sins::headless

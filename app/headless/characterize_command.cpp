@@ -26,6 +26,7 @@
 #include "core/analysis/noise_tuning.hpp"
 #include "io/analysis/characterization_json.hpp"
 #include "io/analysis/imu_csv_reader.hpp"
+#include "io/file/output_transaction.hpp"
 
 namespace sins::headless {
 namespace {
@@ -114,20 +115,15 @@ int runCharacterize(const QStringList& args) {
                                                  static_cast<qint64>(csv.bad_rows),
                                                  static_cast<qint64>(csv.first_bad_line)}))
           .toJson(QJsonDocument::Indented);
-  if (const std::string e =
-          writeWholeFile(parser.value(out_option), std::string_view(json.constData(), json.size()));
-      !e.empty())
-    return fail(kCommand, e);
-  if (parser.isSet(plot_option)) {
-    if (const std::string e = writeWholeFile(plot, analysis::allanPlotSvg(c)); !e.empty())
-      return fail(kCommand, e);
-  }
-  if (parser.isSet(tuning_option)) {
-    const std::string e =
-        analysis::saveNoiseTuning(parser.value(tuning_option).toStdString(), c.tuning);
-    if (!e.empty())
-      return fail(kCommand, e);
-  }
+  // Every output all or nothing (docs/headless.md).
+  io::OutputTransaction files;
+  files.add(parser.value(out_option)).write(std::string_view(json.constData(), json.size()));
+  if (parser.isSet(plot_option))
+    files.add(plot).write(analysis::allanPlotSvg(c));
+  if (parser.isSet(tuning_option))
+    files.add(parser.value(tuning_option)).write(analysis::formatNoiseTuning(c.tuning));
+  if (!files.commit())
+    return fail(kCommand, files.error());
   printTable(c);
   return kExitOk;
 }

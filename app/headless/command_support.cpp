@@ -38,58 +38,6 @@ std::optional<int> parseCommandLine(QCommandLineParser& parser, const QStringLis
   return std::nullopt;
 }
 
-bool OutputFile::open(const QString& path, std::string* error) {
-  path_ = path;
-  file_ = std::make_unique<QSaveFile>(path);
-  if (!file_->open(QIODevice::WriteOnly)) {
-    *error = "cannot write '" + path.toStdString() + "': " + file_->errorString().toStdString();
-    file_.reset();
-    return false;
-  }
-  buffer_.reserve(kBlockBytes + 4096);
-  return true;
-}
-
-void OutputFile::write(std::string_view text) {
-  buffer_ += text;
-  maybeFlush();
-}
-
-void OutputFile::flush() {
-  if (!file_ || buffer_.empty())
-    return;
-  if (!write_failed_ && file_->write(buffer_.data(), static_cast<qint64>(buffer_.size())) !=
-                            static_cast<qint64>(buffer_.size()))
-    write_failed_ = true;
-  buffer_.clear();
-}
-
-bool OutputFile::commit(std::string* error) {
-  if (!file_) {
-    *error = "'" + path_.toStdString() + "' was not opened";
-    return false;
-  }
-  flush();
-  if (write_failed_ || !file_->commit()) {
-    *error = "cannot write '" + path_.toStdString() + "': " + file_->errorString().toStdString();
-    file_.reset();
-    return false;
-  }
-  file_.reset();
-  return true;
-}
-
-std::string writeWholeFile(const QString& path, std::string_view text) {
-  OutputFile f;
-  std::string error;
-  if (!f.open(path, &error))
-    return error;
-  f.write(text);
-  if (!f.commit(&error))
-    return error;
-  return {};
-}
-
 void appendFixed(std::string& out, double value, int decimals) {
   static constexpr double kPow10[] = {1.0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10};
   if (!std::isfinite(value)) {

@@ -162,6 +162,14 @@ int runDemo(const QStringList& args) {
   if (!QDir().mkpath(dir.path()))
     return fail(kCommand, QStringLiteral("cannot create the folder '%1'").arg(dir.path()));
   QTextStream cout(stdout);
+  // Every output all or nothing (docs/headless.md); the track and summary open before the work.
+  io::OutputTransaction files;
+  const QString track_path = dir.filePath(QStringLiteral("track.csv"));
+  const QString summary_path = dir.filePath(QStringLiteral("summary.json"));
+  io::OutputFile& track = files.add(track_path);
+  io::OutputFile& summary_file = files.add(summary_path);
+  if (!files.ok())
+    return fail(kCommand, files.error());
 
   // 1. Calibration tumble -> magnetometer calibration.
   sim::DeviceConfig device;  // every ADIS16470 / RM3100 error, hard and soft iron
@@ -183,9 +191,9 @@ int runDemo(const QStringList& args) {
   const CalibrationOutputs cal_files{dir.filePath(QStringLiteral("calibration.json")),
                                      dir.filePath(QStringLiteral("calibration.h")),
                                      dir.filePath(QStringLiteral("calibration.ini"))};
-  error = writeCalibrationFiles(cal, device.mag.cycle_count, cal_files);
-  if (!error.empty())
-    return fail(kCommand, error);
+  addCalibrationFiles(files, cal, device.mag.cycle_count, cal_files);
+  if (!files.ok())
+    return fail(kCommand, files.error());
   cout << "== calibration tumble (" << tumble.mag.size() << " magnetometer samples)\n"
        << QString::fromStdString(calibrationReport(cal));
   const Eigen::Vector3d b_err = cal.calibration.hard_iron_uT - tumble.errors.mag.hard_iron_uT;
@@ -197,10 +205,6 @@ int runDemo(const QStringList& args) {
   sim::Simulator simulator(sim::scenarioDefaults("chair-circle"), device, sim_seed + 1);
   if (!simulator.ok())
     return fail(kCommand, "simulator: " + simulator.error());
-  OutputFile track;
-  const QString track_path = dir.filePath(QStringLiteral("track.csv"));
-  if (!track.open(track_path, &error))
-    return fail(kCommand, error);
   track.write(trackCsvHeader());
   pipeline::FusionPipeline fusion(params);
   TrackStats stats;
@@ -217,8 +221,6 @@ int runDemo(const QStringList& args) {
     appendTrackRow(track.buffer(), s);
     track.maybeFlush();
   }
-  if (!track.commit(&error))
-    return fail(kCommand, error);
   const Errors e = truth.errors();
   const double final_percent = e.distance_m > 0 ? 100.0 * e.final_track_m / e.distance_m : 0.0;
   const bool attitude_ok = e.attitude_rms_deg < kMaxAttitudeRmsDeg;
@@ -254,11 +256,9 @@ int runDemo(const QStringList& args) {
   summary[QStringLiteral("bars")] = bars;
   summary[QStringLiteral("track_file")] = track_path;
   summary[QStringLiteral("pass")] = pass;
-  const QString summary_path = dir.filePath(QStringLiteral("summary.json"));
-  error = writeWholeFile(summary_path,
-                         QJsonDocument(summary).toJson(QJsonDocument::Indented).toStdString());
-  if (!error.empty())
-    return fail(kCommand, error);
+  summary_file.write(QJsonDocument(summary).toJson(QJsonDocument::Indented).toStdString());
+  if (!files.commit())
+    return fail(kCommand, files.error());
 
   cout << "== chair circle (" << stats.rows() << " IMU samples, "
        << ahrs::toString(params.ahrs.mode) << ", " << ahrs::toString(params.ahrs.frame) << ")\n"

@@ -13,6 +13,7 @@
 #include "app/headless/headless.hpp"
 #include "app/headless/sensor_input.hpp"
 #include "app/headless/track_writer.hpp"
+#include "io/file/output_transaction.hpp"
 
 namespace sins::headless {
 namespace {
@@ -136,24 +137,28 @@ int runFuse(const QStringList& args) {
       !applyCalibrationFile(parser.value(calibration), &params, &cal_accepted, &error))
     return fail(kCommand, error);
 
-  OutputFile track;
-  if (parser.isSet(out) && !track.open(parser.value(out), &error))
-    return fail(kCommand, error);
-  if (parser.isSet(out))
-    track.write(trackCsvHeader());
+  // Both outputs all or nothing (docs/headless.md), opened before the work so a bad path fails now.
+  io::OutputTransaction files;
+  const bool write_track = parser.isSet(out);
+  io::OutputFile* track = write_track ? &files.add(parser.value(out)) : nullptr;
+  io::OutputFile* summary_file =
+      parser.isSet(summary) ? &files.add(parser.value(summary)) : nullptr;
+  if (!files.ok())
+    return fail(kCommand, files.error());
+  if (write_track)
+    track->write(trackCsvHeader());
 
   QElapsedTimer clock;
   clock.start();
   pipeline::FusionPipeline pipeline(params);
   TrackStats stats;
-  const bool write_track = parser.isSet(out);
   InputSink sink;
   sink.imu = [&](const ImuSample& imu) {
     const pipeline::FusionSample s = pipeline.processImu(imu);
     stats.add(s);
     if (write_track) {
-      appendTrackRow(track.buffer(), s);
-      track.maybeFlush();
+      appendTrackRow(track->buffer(), s);
+      track->maybeFlush();
     }
   };
   sink.mag = [&](const MagSample& m) { pipeline.processMag(m); };
@@ -164,8 +169,6 @@ int runFuse(const QStringList& args) {
   if (in.imu_samples == 0)
     return fail(kCommand, "'" + input_path.toStdString() + "' holds no IMU samples (only " +
                               std::to_string(in.mag_samples) + " magnetometer samples)");
-  if (write_track && !track.commit(&error))
-    return fail(kCommand, error);
   const double elapsed_s = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
 
   QStringList problems;
@@ -174,7 +177,7 @@ int runFuse(const QStringList& args) {
   if (stats.nonFiniteRows() > 0)
     problems << QStringLiteral("%1 track rows hold NaN/Inf").arg(stats.nonFiniteRows());
 
-  if (parser.isSet(summary)) {
+  if (summary_file) {
     QJsonObject s;
     s[QStringLiteral("command")] = kCommand;
     s[QStringLiteral("input")] = inputJson(input_path, in);
@@ -195,11 +198,10 @@ int runFuse(const QStringList& args) {
     s[QStringLiteral("processing_s")] = elapsed_s;
     s[QStringLiteral("quality_ok")] = problems.isEmpty();
     s[QStringLiteral("problems")] = QJsonArray::fromStringList(problems);
-    const std::string e = writeWholeFile(
-        parser.value(summary), QJsonDocument(s).toJson(QJsonDocument::Indented).toStdString());
-    if (!e.empty())
-      return fail(kCommand, e);
+    summary_file->write(QJsonDocument(s).toJson(QJsonDocument::Indented).toStdString());
   }
+  if (!files.commit())
+    return fail(kCommand, files.error());
 
   QTextStream err(stderr);
   if (!cal_accepted)

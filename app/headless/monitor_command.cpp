@@ -6,7 +6,6 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
-#include <QFile>
 #include <QTextStream>
 #include <QTimer>
 
@@ -149,8 +148,7 @@ int runMonitor(const QStringList& args) {
   if (parser.isSet(record)) {
     if (!recorder.start(record_path, io::makeSessionHeader(QLatin1String(io::kStreamFormatAuto),
                                                            source.description())))
-      return fail(kCommand, "cannot record to '" + record_path.toStdString() +
-                                "': " + recorder.error().toStdString());
+      return fail(kCommand, recorder.error());
     QObject::connect(&source, &io::DataSource::bytesReceived, &recorder, &io::Recorder::append);
     QObject::connect(&recorder, &io::Recorder::recordingFailed, [&](const QString& why) {
       fatal = QStringLiteral("recording failed: %1").arg(why);
@@ -205,8 +203,12 @@ int runMonitor(const QStringList& args) {
   source.stop();
 
   const bool recorded = parser.isSet(record);
-  const bool record_ok = !recorded || recorder.stop();
   const wire::DecoderCounters c = decoder.counters();
+  const bool nothing_received = totals.imu == 0 && totals.mag == 0;
+  // Nothing was recorded: leave nothing behind (a previous file at the path stays as it was).
+  if (recorded && nothing_received && c.bytes == 0)
+    recorder.discard();
+  const bool record_ok = !recorded || recorder.stop();
   const double total_s = static_cast<double>(clock.elapsed()) * 1e-3;
   cout << QStringLiteral(
               "total: %1 s, %2 bytes, %3 IMU + %4 magnetometer samples, lost %5, "
@@ -218,7 +220,7 @@ int runMonitor(const QStringList& args) {
               .arg(c.lost_samples)
               .arg(c.crc_errors)
               .arg(QString::fromUtf8(wire::toString(decoder.format())));
-  if (recorded)
+  if (recorded && record_ok && fatal.isEmpty() && c.bytes > 0)
     cout << ", recorded " << recorder.bytesWritten() << " bytes to " << record_path;
   cout << "\n";
   cout.flush();
@@ -226,9 +228,7 @@ int runMonitor(const QStringList& args) {
     return fail(kCommand, fatal);
   if (!record_ok)
     return fail(kCommand, "recording failed: " + recorder.error().toStdString());
-  if (totals.imu == 0 && totals.mag == 0) {
-    if (recorded && c.bytes == 0)
-      QFile::remove(record_path);  // nothing was recorded: leave nothing behind
+  if (nothing_received) {
     return fail(kCommand, QStringLiteral("no samples received from %1 in %2 s")
                               .arg(settings.port)
                               .arg(total_s, 0, 'f', 1));

@@ -195,24 +195,6 @@ NoiseTuningParse parseNoiseTuning(std::string_view text) {
   return parse;
 }
 
-std::string saveNoiseTuning(const std::string& path, const NoiseTuning& tuning) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out)
-      return "cannot create '" + temporary + "'";
-    out << formatNoiseTuning(tuning);
-    out.flush();
-    if (!out)
-      return "cannot write '" + temporary + "'";
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    return "cannot rename '" + temporary + "' to '" + path + "'";
-  }
-  return {};
-}
-
 NoiseTuningParse loadNoiseTuning(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {

@@ -72,8 +72,7 @@ struct NoiseTuningParse {
 
 NoiseTuningParse parseNoiseTuning(std::string_view text);
 
-/// Writes the file atomically (temporary file + rename). Returns an empty string or the error.
-std::string saveNoiseTuning(const std::string& path, const NoiseTuning& tuning);
+/// Reads a tuning file (written by the apps through io::writeFileAtomically).
 NoiseTuningParse loadNoiseTuning(const std::string& path);
 
 }  // namespace sins::analysis

@@ -6,7 +6,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -14,7 +13,7 @@
 #include <limits>
 #include <sstream>
 
-#include "io/file/write_fully.hpp"
+#include "io/file/output_file.hpp"
 #include "sins/version.hpp"
 
 namespace sins::io {
@@ -609,27 +608,6 @@ MagCalibrationFileResult magCalibrationFromIni(const std::string& ini) {
 
 // ---- files ----------------------------------------------------------------------------------
 
-std::string writeTextFileAtomically(const QString& path, const std::string& text) {
-  QSaveFile file(path);
-  // Unbuffered: a short write (disk full, file size limit) must show here. Buffered, QFileDevice
-  // drops a partial flush silently and commit() then replaced the previous file with a truncated
-  // one (found by tests/reliability/corrupt_files_test.cpp).
-  if (!file.open(QIODevice::WriteOnly | QIODevice::Unbuffered)) {
-    return "cannot open " + path.toStdString() +
-           " for writing: " + file.errorString().toStdString();
-  }
-  const WriteOutcome w = writeFully(file, text.data(), static_cast<qint64>(text.size()));
-  if (!w.ok()) {
-    file.cancelWriting();
-    return "cannot write " + path.toStdString() + " (stopped at byte " + std::to_string(w.written) +
-           "): " + w.error.toStdString();
-  }
-  if (!file.commit()) {
-    return "cannot save " + path.toStdString() + ": " + file.errorString().toStdString();
-  }
-  return {};
-}
-
 bool readTextFile(const QString& path, std::string* text, std::string* error) {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly)) {
@@ -641,7 +619,7 @@ bool readTextFile(const QString& path, std::string* text, std::string* error) {
 }
 
 std::string writeMagCalibrationJsonFile(const QString& path, const MagCalibrationRecord& record) {
-  return writeTextFileAtomically(path, magCalibrationToJson(record));
+  return writeFileAtomically(path, magCalibrationToJson(record));
 }
 
 MagCalibrationFileResult readMagCalibrationJsonFile(const QString& path) {

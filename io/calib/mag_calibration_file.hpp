@@ -48,13 +48,11 @@ MagCalibrationFileResult magCalibrationFromCHeader(const std::string& header);
 std::string magCalibrationToIni(const MagCalibrationRecord& record);
 MagCalibrationFileResult magCalibrationFromIni(const std::string& ini);
 
-/// Writes text atomically (QSaveFile: the old file stays intact if anything fails).
-/// Empty string on success, else the reason.
-std::string writeTextFileAtomically(const QString& path, const std::string& text);
 /// Reads a whole file; false with the reason in *error.
 bool readTextFile(const QString& path, std::string* text, std::string* error);
 
-/// Writes/reads the JSON file. The format is chosen by the caller for the other forms.
+/// Writes (io::writeFileAtomically) / reads the JSON file. The format is chosen by the caller for
+/// the other forms.
 std::string writeMagCalibrationJsonFile(const QString& path, const MagCalibrationRecord& record);
 MagCalibrationFileResult readMagCalibrationJsonFile(const QString& path);
 

@@ -56,6 +56,12 @@ bool Recorder::stop() {
   return ok;
 }
 
+void Recorder::discard() {
+  flush_timer_->stop();
+  recording_ = false;
+  writer_.discard();
+}
+
 void Recorder::fail() {
   recording_ = false;
   flush_timer_->stop();

@@ -1,8 +1,10 @@
 #pragma once
 // Records a DataSource's byte stream into a session file: connect bytesReceived to append().
-// Flushes every `flush_period` (≤ 1 s), so a killed app leaves a file readable up to its last
-// flush. A write error (disk full, file size limit) stops the recording with recordingFailed();
-// acquisition is not affected, and the file keeps everything written before the error.
+// The bytes go to a temporary file next to the target (io::OutputFile), flushed every
+// `flush_period` (≤ 1 s), so a killed app leaves "<path>.partial-XXXXXX" readable up to its last
+// flush; stop() syncs it and renames it over the target. A write error (disk full, file size
+// limit) stops the recording with recordingFailed(): acquisition is not affected, no partial file
+// is left and a previous file at the target is unchanged (the one output rule, docs/headless.md).
 #include <QElapsedTimer>
 #include <QObject>
 
@@ -27,12 +29,16 @@ class Recorder : public QObject {
   const QString& error() const { return writer_.error(); }
   std::int64_t bytesWritten() const { return writer_.bytesWritten(); }
   std::int64_t chunksRecorded() const { return chunks_; }
+  /// Where the bytes are while recording (renamed to the target by stop()).
+  QString temporaryPath() const { return writer_.temporaryPath(); }
 
  public slots:
   void append(const QByteArray& chunk);
-  /// Flushes and closes; returns false if the recording had failed.
+  /// Flushes, syncs and renames the file into place; returns false if the recording had failed.
   bool stop();
   bool flush();
+  /// Stops without saving: the temporary file is removed, a previous file at the target stays.
+  void discard();
 
  signals:
   void recordingFailed(const QString& error);

@@ -2,7 +2,6 @@
 
 #include <QJsonDocument>
 
-#include "io/file/write_fully.hpp"
 #include "io/wire/crc_table.hpp"
 #include "io/wire/sins_crc.h"
 
@@ -39,12 +38,11 @@ SessionWriter::~SessionWriter() {
 bool SessionWriter::open(const QString& path, const SessionHeader& header) {
   close();
   error_.clear();
-  bytes_written_ = chunks_written_ = pending_chunks_ = 0;
+  chunks_written_ = pending_chunks_ = 0;
   pending_.clear();
-  file_.setFileName(path);
-  // Unbuffered: a write error shows up at the write that hit it, not at some later flush.
-  if (!file_.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Unbuffered)) {
-    error_ = QStringLiteral("cannot create session file %1: %2").arg(path, file_.errorString());
+  file_ = std::make_unique<OutputFile>(path);
+  if (!file_->open()) {
+    error_ = QString::fromStdString(file_->error());
     return false;
   }
   const QByteArray json = QJsonDocument(header.toJson()).toJson(QJsonDocument::Compact);
@@ -59,7 +57,7 @@ bool SessionWriter::open(const QString& path, const SessionHeader& header) {
 }
 
 bool SessionWriter::append(std::int64_t host_time_ns, const QByteArray& payload) {
-  if (!file_.isOpen() || failed())
+  if (!isOpen())
     return false;
   const qsizetype start = pending_.size();
   appendI64(pending_, host_time_ns);
@@ -71,7 +69,7 @@ bool SessionWriter::append(std::int64_t host_time_ns, const QByteArray& payload)
 }
 
 bool SessionWriter::flush() {
-  if (!file_.isOpen() || failed())
+  if (!isOpen())
     return false;
   if (pending_.isEmpty())
     return true;
@@ -84,24 +82,23 @@ bool SessionWriter::flush() {
 }
 
 bool SessionWriter::close() {
-  if (!file_.isOpen())
+  if (!isOpen())
     return !failed();
-  const bool ok = flush();
-  file_.close();
-  return ok;
-}
-
-bool SessionWriter::writeAll(const QByteArray& bytes) {
-  const WriteOutcome w = writeFully(file_, bytes.constData(), bytes.size());
-  bytes_written_ += w.written;
-  if (!w.ok()) {
-    error_ = QStringLiteral("write to session file %1 failed at byte %2: %3")
-                 .arg(file_.fileName())
-                 .arg(bytes_written_)
-                 .arg(w.error);
+  if (!flush())
+    return false;
+  if (!file_->commit()) {
+    error_ = QString::fromStdString(file_->error());
     return false;
   }
   return true;
+}
+
+bool SessionWriter::writeAll(const QByteArray& bytes) {
+  if (file_->write(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size()))) &&
+      file_->flush())
+    return true;
+  error_ = QString::fromStdString(file_->error());
+  return false;
 }
 
 }  // namespace sins::io

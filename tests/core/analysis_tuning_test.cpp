@@ -156,12 +156,11 @@ TEST(AnalysisTuning, MissingKeysAndWrongFormatAreReported) {
   EXPECT_NE(zero_rate.error.find("positive"), std::string::npos) << zero_rate.error;
 }
 
-TEST(AnalysisTuning, SaveAndLoadFile) {
+TEST(AnalysisTuning, FormatToFileAndLoad) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "sins_analysis_tuning";
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "noise.tuning").string();
-  ASSERT_EQ(saveNoiseTuning(path, sampleTuning()), "");
-  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  std::ofstream(path, std::ios::binary) << formatNoiseTuning(sampleTuning());
   const NoiseTuningParse p = loadNoiseTuning(path);
   ASSERT_TRUE(p.ok) << p.error;
   expectSame(p.tuning, sampleTuning());
@@ -169,7 +168,6 @@ TEST(AnalysisTuning, SaveAndLoadFile) {
   const NoiseTuningParse absent = loadNoiseTuning((dir / "absent.tuning").string());
   EXPECT_FALSE(absent.ok);
   EXPECT_NE(absent.error.find("cannot open"), std::string::npos);
-  EXPECT_NE(saveNoiseTuning((dir / "no_such_dir" / "x.tuning").string(), sampleTuning()), "");
   std::filesystem::remove_all(dir);
 }
 

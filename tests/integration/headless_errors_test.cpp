@@ -46,8 +46,8 @@ class HeadlessErrors : public ::testing::Test {
     }
     for (const QString& o : outputs)
       EXPECT_FALSE(QFile::exists(o)) << o.toStdString() << " left behind";
-    // QSaveFile's temporary files must be gone too.
-    const QStringList left = QDir(dir_.path()).entryList({QStringLiteral("*.??????")});
+    // The output layer's temporary files must be gone too.
+    const QStringList left = QDir(dir_.path()).entryList({QStringLiteral("*.partial-*")});
     EXPECT_TRUE(left.isEmpty()) << left.join(' ').toStdString();
   }
 

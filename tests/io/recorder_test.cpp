@@ -1,6 +1,7 @@
 #include "io/record/recorder.hpp"
 
 #include <QBuffer>
+#include <QDir>
 #include <QFileInfo>
 #include <QTemporaryDir>
 
@@ -26,24 +27,29 @@ TEST(Recorder, FlushesWithinASecondWithoutBeingStopped) {
   Recorder rec;  // default flush period
   ASSERT_TRUE(rec.start(path, makeSessionHeader(kStreamFormatAuto, "test")));
   rec.append(QByteArray("first chunk"));
-  // Another reader (as after a crash) sees the chunk once the flush timer ran.
+  // Another reader (as after a crash) sees the chunk in the temporary file once the flush timer
+  // ran; the target appears only when the recording stops.
+  const QString partial = rec.temporaryPath();
+  EXPECT_TRUE(partial.startsWith(path + ".partial-")) << partial.toStdString();
   const bool seen = spinUntil(
       [&] {
         SessionReader r;
-        return r.open(path) && r.chunks().size() == 1;
+        return r.open(partial) && r.chunks().size() == 1;
       },
       1000);
   EXPECT_TRUE(seen) << "not on disk within 1 s";
+  EXPECT_FALSE(QFileInfo::exists(path));
+  EXPECT_TRUE(rec.stop());
   SessionReader r;
   ASSERT_TRUE(r.open(path));
   ASSERT_EQ(r.chunks().size(), 1u);
   EXPECT_EQ(*r.readChunk(0), QByteArray("first chunk"));
-  EXPECT_TRUE(rec.stop());
+  EXPECT_FALSE(QFileInfo::exists(partial));
 }
 
 // The process file size limit makes write(2) fail with EFBIG (SIGXFSZ ignored): the recorder
-// reports it once, acquisition goes on, and the file keeps everything up to the limit.
-TEST(Recorder, WriteErrorIsReportedAcquisitionContinuesFileKeepsThePrefix) {
+// reports it once, acquisition goes on, and no partial file is left (docs/headless.md).
+TEST(Recorder, WriteErrorIsReportedAcquisitionContinuesNoPartialFileIsLeft) {
   coreApp();
   QTemporaryDir dir;
   const QString path = dir.filePath("limited.sinsrec");
@@ -81,32 +87,25 @@ TEST(Recorder, WriteErrorIsReportedAcquisitionContinuesFileKeepsThePrefix) {
   ASSERT_EQ(errors.size(), 1);
   // The OS's reason (EFBIG), the file and how far it got; never Qt's "Unknown error" of a short
   // write.
-  const qint64 size = QFileInfo(path).size();
-  EXPECT_EQ(errors[0], QStringLiteral("write to session file %1 failed at byte %2: File too large")
-                           .arg(path)
-                           .arg(size));
+  ASSERT_EQ(errors[0].left(errors[0].indexOf(QStringLiteral(" at byte "))),
+            QStringLiteral("cannot write '%1': write stopped").arg(path));
+  EXPECT_TRUE(errors[0].endsWith(QStringLiteral(": File too large; no file was created")))
+      << errors[0].toStdString();
   EXPECT_FALSE(rec.isRecording());
-  EXPECT_LE(size, static_cast<qint64>(kLimit));
-
-  SessionReader r;
-  ASSERT_TRUE(r.open(path)) << r.error().toStdString();
-  ASSERT_GT(r.chunks().size(), 40u);
-  QByteArray recorded;
-  for (std::size_t i = 0; i < r.chunks().size(); ++i)
-    recorded.append(*r.readChunk(i));
-  EXPECT_EQ(recorded, stream.left(recorded.size()));
+  EXPECT_FALSE(rec.stop());
+  EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList());
 }
 
-// /dev/full fails every write(2) with ENOSPC: a full disk, reported as such.
-TEST(Recorder, FullDiskIsReportedAsNoSpaceLeftOnDevice) {
+// A device is never replaced by a rename (the full disk itself: tests/io/output_file_test.cpp).
+TEST(Recorder, ADeviceAsTargetIsRefusedAndLeftAlone) {
   coreApp();
   if (!QFileInfo::exists(QStringLiteral("/dev/full")))
     GTEST_SKIP() << "no /dev/full";
   Recorder rec;
   EXPECT_FALSE(rec.start(QStringLiteral("/dev/full"), makeSessionHeader(kStreamFormatAuto, "t")));
-  EXPECT_EQ(
-      rec.error(),
-      QStringLiteral("write to session file /dev/full failed at byte 0: No space left on device"));
+  EXPECT_EQ(rec.error(), QStringLiteral("cannot write '/dev/full': it is not a regular file; the "
+                                        "previous file is unchanged"));
+  EXPECT_TRUE(QFileInfo(QStringLiteral("/dev/full")).exists());
 }
 
 TEST(Recorder, UnwritablePathFailsAtStartWithTheReason) {

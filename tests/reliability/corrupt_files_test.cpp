@@ -94,9 +94,10 @@ TEST(CorruptFiles, FailedWriteOfANewCalibrationLeavesThePreviousFileInUse) {
   child.readAll();
   ASSERT_EQ(child.wait(), 0);
   const std::string error = child.value("error");
-  EXPECT_EQ(error.rfind("cannot write " + path.toStdString() + " (stopped at byte ", 0), 0)
+  EXPECT_EQ(error.rfind("cannot write '" + path.toStdString() + "': write stopped at byte ", 0), 0)
       << error;
-  EXPECT_NE(error.find("): File too large"), std::string::npos) << error;
+  EXPECT_NE(error.find(": File too large; the previous file is unchanged"), std::string::npos)
+      << error;
   std::cout << "calibration write error: " << error << "\n";
 
   const io::MagCalibrationFileResult now = io::readMagCalibrationJsonFile(path);

@@ -2,13 +2,19 @@
 // (SimulatedDeviceSource -> decoder, bytes -> Recorder):
 //  * disk full / write error: RLIMIT_FSIZE with SIGXFSZ ignored makes write(2) fail with EFBIG.
 //    Expected: recordingFailed with a clear message, acquisition goes on (samples keep being
-//    decoded), and the file holds a clean, continuous prefix of the stream.
-//  * the app killed (SIGKILL) mid-recording. Expected: the session file opens and replays
-//    everything up to the last flush, with no corrupt data.
+//    decoded), no partial file is left and the previous file at the path is byte-identical
+//    (the one output rule, docs/headless.md).
+//  * the app killed (SIGKILL) mid-recording. Expected: the temporary session file
+//    ("<path>.partial-XXXXXX") opens and replays everything up to the last flush, with no
+//    corrupt data.
+#include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QTemporaryDir>
 
 #include <sys/resource.h>
+
+#include <cstdlib>
 
 #include <csignal>
 
@@ -70,6 +76,11 @@ TEST(RecordingFaults, FileSizeLimitStopsTheRecordingWithAClearErrorAcquisitionCo
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());
   const QString path = dir.filePath("limited.sinsrec");
+  const QByteArray previous("the previous recording");
+  {
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly) && f.write(previous) == previous.size());
+  }
   constexpr rlim_t kLimit = 200 * 1024;
 
   ChildProcess child;
@@ -108,10 +119,7 @@ TEST(RecordingFaults, FileSizeLimitStopsTheRecordingWithAClearErrorAcquisitionCo
     report(fd, "imu_total", imu);
     report(fd, "imu_at_failure", imu_at_failure);
     report(fd, "lost", static_cast<long long>(source.decoderCounters().lost_samples));
-    // The recorded bytes are exactly a prefix of what was delivered.
-    QString read_error;
-    const auto stream = readSessionStream(path, &read_error);
-    report(fd, "prefix_ok", stream && !stream->isEmpty() && delivered.startsWith(*stream) ? 1 : 0);
+    report(fd, "stop_ok", recorder.stop() ? 1 : 0);
     return 0;
   }));
   child.readAll();
@@ -122,28 +130,26 @@ TEST(RecordingFaults, FileSizeLimitStopsTheRecordingWithAClearErrorAcquisitionCo
   const std::string error = child.value("error");
   EXPECT_FALSE(error.empty()) << "the write error must be reported";
   std::cout << "recording error: " << error << "\n";
-  // The OS's reason, the file and the byte offset reached (the file's size), not "Unknown error".
-  const std::string expected = "write to session file " + path.toStdString() + " failed at byte " +
-                               std::to_string(QFileInfo(path).size()) + ": File too large";
-  EXPECT_EQ(error, expected);
+  // The OS's reason, the file and the byte reached, not "Unknown error".
+  const std::string head = "cannot write '" + path.toStdString() + "': write stopped at byte ";
+  EXPECT_EQ(error.rfind(head, 0), 0u) << error;
+  EXPECT_NE(error.find(": File too large; the previous file is unchanged"), std::string::npos)
+      << error;
+  const long long reached = std::atoll(error.c_str() + head.size());
+  EXPECT_GT(reached, 100 * 1024);
+  EXPECT_LE(reached, static_cast<long long>(kLimit));
   EXPECT_EQ(child.number("recording"), 0);
+  EXPECT_EQ(child.number("stop_ok"), 0);  // stop() after the failure still says so
   // Acquisition continued: many more samples were decoded after the recording failed.
   ASSERT_GT(child.number("imu_at_failure"), 0);
   EXPECT_GT(child.number("imu_total"), child.number("imu_at_failure") + 10000);
   EXPECT_EQ(child.number("lost"), 0);
-  EXPECT_EQ(child.number("prefix_ok"), 1);
 
-  // The parent's own check of the file: under the limit, opens, decodes clean and continuous.
-  EXPECT_LE(QFileInfo(path).size(), static_cast<qint64>(kLimit));
-  coreApp();
-  QString read_error;
-  const auto stream = readSessionStream(path, &read_error);
-  ASSERT_TRUE(stream.has_value()) << read_error.toStdString();
-  const Replayed r = replay(*stream);
-  EXPECT_GT(r.imu, 1000u);
-  EXPECT_EQ(r.crc_errors, 0u);
-  EXPECT_EQ(r.lost, 0u);
-  EXPECT_TRUE(r.continuous);
+  // No partial file; the previous recording is byte-identical.
+  EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{"limited.sinsrec"});
+  QFile f(path);
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  EXPECT_EQ(f.readAll(), previous);
 }
 
 TEST(RecordingFaults, KilledWhileRecordingLeavesASessionThatReplaysUpToTheLastFlush) {
@@ -183,12 +189,18 @@ TEST(RecordingFaults, KilledWhileRecordingLeavesASessionThatReplaysUpToTheLastFl
   ASSERT_GE(flushed, 100 * 1024);
 
   coreApp();
+  // Nothing was renamed into place; the temporary file holds the session.
+  EXPECT_FALSE(QFileInfo::exists(path));
+  const QStringList partial =
+      QDir(dir.path()).entryList({QStringLiteral("killed.sinsrec.partial-*")}, QDir::Files);
+  ASSERT_EQ(partial.size(), 1) << partial.join(' ').toStdString();
+  const QString kept = dir.filePath(partial.front());
   SessionReader reader;
-  ASSERT_TRUE(reader.open(path)) << reader.error().toStdString();
+  ASSERT_TRUE(reader.open(kept)) << reader.error().toStdString();
   EXPECT_EQ(reader.header().stream_format, QString(kStreamFormatSinsWire));
-  EXPECT_GE(QFileInfo(path).size(), flushed) << "everything flushed before the kill is there";
+  EXPECT_GE(QFileInfo(kept).size(), flushed) << "everything flushed before the kill is there";
   QString read_error;
-  const auto stream = readSessionStream(path, &read_error);
+  const auto stream = readSessionStream(kept, &read_error);
   ASSERT_TRUE(stream.has_value()) << read_error.toStdString();
   const Replayed r = replay(*stream);
   // At ~30 bytes per 2 kHz sample (IMU16 + 1/20 MAG), 100 KiB is > 3000 samples.

@@ -19,6 +19,7 @@
 #include "core/sim/simulator.hpp"
 #include "gui_test_support.hpp"
 #include "io/calib/mag_calibration_file.hpp"
+#include "save_faults_support.hpp"
 #include "ui/calib/calibration_session.hpp"
 #include "ui/calib/calibration_wizard.hpp"
 #include "ui/calib/capture_page.hpp"
@@ -210,6 +211,19 @@ class CalibSessionTest : public QObject {
     wizard.exportPage()->requestExport(CalibrationExportFormat::kCHeader, dir.filePath("cal.h"));
     wizard.exportPage()->requestExport(CalibrationExportFormat::kIni, dir.filePath("cal.ini"));
     QVERIFY(QFile::exists(dir.filePath("cal.h")) && QFile::exists(dir.filePath("cal.ini")));
+    // A save that cannot be done: the error dialog with the reason, the previous file kept.
+    for (const auto& [format, name] : {std::pair{CalibrationExportFormat::kJson, "fault.json"},
+                                       std::pair{CalibrationExportFormat::kCHeader, "fault.h"},
+                                       std::pair{CalibrationExportFormat::kIni, "fault.ini"}}) {
+      test::checkSaveFaults(
+          [&, format = format](const QString& path) {
+            wizard.exportPage()->requestExport(format, path);
+            QVERIFY(wizard.exportPage()->statusText().contains(QStringLiteral("Not saved")));
+          },
+          QString::fromLatin1(name));
+      if (QTest::currentTestFailed())
+        return;
+    }
     QSignalSpy apply_spy(&session, &CalibrationSession::applyCalibrationRequested);
     QSignalSpy upload_spy(&session, &CalibrationSession::uploadCalibrationRequested);
     emit wizard.applyRequested();

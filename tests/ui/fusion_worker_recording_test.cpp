@@ -1,7 +1,9 @@
 // Fault: the disk fills up (here: the process file size limit, SIGXFSZ ignored, so write(2) fails
 // with EFBIG as on a full disk) while the worker records the simulated device's stream.
 // Expected: the user is told why, with the file and the byte it got to (connectionState detail,
-// shown in the status bar); the recording stops and acquisition and fusion go on.
+// shown in the status bar); the recording stops, no partial file is left (docs/headless.md) and
+// acquisition and fusion go on.
+#include <QDir>
 #include <QFileInfo>
 #include <QTemporaryDir>
 #include <QtTest/QtTest>
@@ -63,13 +65,15 @@ class FusionWorkerRecordingTest : public QObject {
     std::signal(SIGXFSZ, old_handler);
 
     const QString shown = details.filter(QStringLiteral("recording failed")).first();
-    const QString expected =
-        QStringLiteral(
-            "recording failed: write to session file %1 failed at byte %2: File too large")
-            .arg(path)
-            .arg(QFileInfo(path).size());
-    QCOMPARE(shown, expected);
-    QVERIFY(QFileInfo(path).size() <= static_cast<qint64>(kLimit));
+    const QString head =
+        QStringLiteral("recording failed: cannot write '%1': write stopped at byte ").arg(path);
+    QVERIFY2(shown.startsWith(head), qPrintable(shown));
+    QVERIFY2(shown.endsWith(QStringLiteral(": File too large; no file was created")),
+             qPrintable(shown));
+    const qint64 reached = shown.mid(head.size()).section(QLatin1Char(':'), 0, 0).toLongLong();
+    QVERIFY2(reached > 0 && reached <= static_cast<qint64>(kLimit), qPrintable(shown));
+    QVERIFY(!QFileInfo::exists(path));
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList());
     QCOMPARE(state, ConnectionState::kConnected);  // acquisition is not affected
 
     // Acquisition and fusion go on; the status says it no longer records.

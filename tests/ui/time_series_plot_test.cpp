@@ -110,7 +110,7 @@ class TimeSeriesPlotTest : public QObject {
     QCOMPARE(lines.front(), QByteArray("t_s,a"));
     QCOMPARE(lines.size(), 101);
     QVERIFY(!plot.exportCsv(QStringLiteral("/nonexistent-dir/x.csv"), &error));
-    QVERIFY(error.contains(QStringLiteral("could not write")));
+    QVERIFY(error.contains(QStringLiteral("cannot write '/nonexistent-dir/x.csv'")));
   }
 
   void trackKeepsEqualScaleAndBoundedPoints() {

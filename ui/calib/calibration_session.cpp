@@ -9,6 +9,7 @@
 #include "core/calib/sphere_cells.hpp"
 #include "core/types/samples.hpp"
 #include "io/calib/mag_calibration_file.hpp"
+#include "io/file/output_file.hpp"
 #include "ui/calib/calibration_wizard.hpp"
 
 namespace sins::ui {
@@ -506,7 +507,7 @@ void CalibrationSession::exportCalibration(CalibrationExportFormat format, const
       text = io::magCalibrationToIni(record);
       break;
   }
-  const std::string error = io::writeTextFileAtomically(path, text);
+  const std::string error = io::writeFileAtomically(path, text);
   if (!error.empty())
     emit exportResult(false, tr("Not saved: %1").arg(QString::fromStdString(error)));
   else

@@ -8,6 +8,8 @@
 #include <QSettings>
 #include <QVBoxLayout>
 
+#include "ui/panels/error_dialog.hpp"
+
 namespace sins::ui {
 namespace {
 
@@ -82,6 +84,8 @@ void ExportPage::setExportResult(bool ok, const QString& message) {
   status_->setText(QStringLiteral("<span style='color:%1'>%2</span>")
                        .arg(ok ? QStringLiteral("#2e7d32") : QStringLiteral("#c62828"),
                             message.toHtmlEscaped()));
+  if (!ok)  // nothing may look saved (or uploaded) that was not
+    showErrorDialog(this, tr("Calibration not exported"), message);
 }
 
 QString ExportPage::statusText() const {

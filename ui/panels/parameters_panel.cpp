@@ -14,6 +14,9 @@
 #include <QSettings>
 #include <QVBoxLayout>
 
+#include "io/file/output_file.hpp"
+#include "ui/panels/error_dialog.hpp"
+
 namespace sins::ui {
 
 QDoubleSpinBox* ParametersPanel::spin(double lo, double hi, double step, int decimals,
@@ -133,9 +136,11 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
       return;
     remember(path);
     QString error;
-    profile_status_->setText(saveProfile(path, &error)
-                                 ? tr("Saved %1").arg(QFileInfo(path).fileName())
-                                 : tr("Not saved: %1").arg(error));
+    const bool saved = saveProfile(path, &error);
+    profile_status_->setText(saved ? tr("Saved %1").arg(QFileInfo(path).fileName())
+                                   : tr("Not saved: %1").arg(error));
+    if (!saved)
+      showErrorDialog(this, tr("Profile not saved"), error);
   });
 
   auto* layout = new QVBoxLayout(this);
@@ -192,14 +197,10 @@ void ParametersPanel::emitChanged() {
 }
 
 bool ParametersPanel::saveProfile(const QString& path, QString* error) const {
-  QFile file(path);
-  if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
-    if (error)
-      *error = file.errorString();
-    return false;
-  }
-  file.write(toJson(settings()).toUtf8());
-  return true;
+  const std::string e = io::writeFileAtomically(path, toJson(settings()).toStdString());
+  if (!e.empty() && error)
+    *error = QString::fromStdString(e);
+  return e.empty();
 }
 
 bool ParametersPanel::loadProfile(const QString& path, QString* error) {

@@ -1,9 +1,8 @@
 #include "ui/plot/plot_export.hpp"
 
-#include <QFile>
+#include <QBuffer>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QMessageBox>
 #include <QPainter>
 #include <QPixmap>
 #include <QSettings>
@@ -11,16 +10,33 @@
 #include <QTextStream>
 #include <QWidget>
 
+#include "io/file/output_file.hpp"
+#include "ui/panels/error_dialog.hpp"
+
 namespace sins::ui::plot {
+
+namespace {
+
+bool saveBytes(const QString& path, const QByteArray& bytes, QString* error) {
+  const std::string e = io::writeFileAtomically(
+      path, std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+  if (!e.empty() && error)
+    *error = QString::fromStdString(e);
+  return e.empty();
+}
+
+}  // namespace
 
 bool saveWidgetPng(QWidget* widget, const QString& path, QString* error) {
   const QPixmap pixmap = widget->grab();
-  if (pixmap.isNull() || !pixmap.save(path, "PNG")) {
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  if (pixmap.isNull() || !buffer.open(QIODevice::WriteOnly) || !pixmap.save(&buffer, "PNG")) {
     if (error)
-      *error = QStringLiteral("could not write the PNG file '%1'").arg(path);
+      *error = QStringLiteral("could not render the plot as PNG for '%1'").arg(path);
     return false;
   }
-  return true;
+  return saveBytes(path, bytes, error);
 }
 
 bool saveWidgetSvg(QWidget* widget, const QString& path, const QString& title, QString* error) {
@@ -30,8 +46,11 @@ bool saveWidgetSvg(QWidget* widget, const QString& path, const QString& title, Q
 
 bool savePaintedSvg(const QSize& size, const QString& path, const QString& title,
                     const std::function<void(QPainter&)>& paint, QString* error) {
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  buffer.open(QIODevice::WriteOnly);
   QSvgGenerator generator;
-  generator.setFileName(path);
+  generator.setOutputDevice(&buffer);
   generator.setSize(size);
   generator.setViewBox(QRect(QPoint(0, 0), size));
   generator.setTitle(title);
@@ -39,32 +58,38 @@ bool savePaintedSvg(const QSize& size, const QString& path, const QString& title
   QPainter painter;
   if (!painter.begin(&generator)) {
     if (error)
-      *error = QStringLiteral("could not write the SVG file '%1'").arg(path);
+      *error = QStringLiteral("could not render the plot as SVG for '%1'").arg(path);
     return false;
   }
   paint(painter);
   painter.end();
-  return QFileInfo(path).size() > 0;
+  return saveBytes(path, bytes, error);
 }
 
 bool saveCsv(const QString& path, const QStringList& columns,
              const std::function<void(QTextStream&)>& rows, QString* error) {
-  QFile file(path);
-  if (!file.open(QIODevice::WriteOnly | QIODevice::Text | QIODevice::Truncate)) {
-    if (error)
-      *error = QStringLiteral("could not write '%1': %2").arg(path, file.errorString());
-    return false;
+  QByteArray bytes;
+  {
+    QTextStream out(&bytes, QIODevice::WriteOnly);
+    out << columns.join(QLatin1Char(',')) << '\n';
+    rows(out);
   }
-  QTextStream out(&file);
-  out << columns.join(QLatin1Char(',')) << '\n';
-  rows(out);
-  out.flush();
-  if (file.error() != QFileDevice::NoError) {
-    if (error)
-      *error = QStringLiteral("writing '%1' failed: %2").arg(path, file.errorString());
-    return false;
-  }
-  return true;
+  return saveBytes(path, bytes, error);
+}
+
+bool exportPlotTo(QWidget* parent, ExportTarget& target, const QString& path) {
+  QString error;
+  bool ok = false;
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  if (suffix == QLatin1String("svg"))
+    ok = target.exportSvg(path, &error);
+  else if (suffix == QLatin1String("csv"))
+    ok = target.exportCsv(path, &error);
+  else
+    ok = target.exportPng(path, &error);
+  if (!ok)
+    showErrorDialog(parent, QObject::tr("Export failed"), error);
+  return ok;
 }
 
 void runExportDialog(QWidget* parent, ExportTarget& target, const QString& suggested_name) {
@@ -78,17 +103,7 @@ void runExportDialog(QWidget* parent, ExportTarget& target, const QString& sugge
   if (path.isEmpty())
     return;
   settings.setValue(QStringLiteral("export/folder"), QFileInfo(path).absolutePath());
-  QString error;
-  bool ok = false;
-  const QString suffix = QFileInfo(path).suffix().toLower();
-  if (suffix == QLatin1String("svg"))
-    ok = target.exportSvg(path, &error);
-  else if (suffix == QLatin1String("csv"))
-    ok = target.exportCsv(path, &error);
-  else
-    ok = target.exportPng(path, &error);
-  if (!ok)
-    QMessageBox::warning(parent, QObject::tr("Export failed"), error);
+  exportPlotTo(parent, target, path);
 }
 
 }  // namespace sins::ui::plot

@@ -13,7 +13,8 @@ class QWidget;
 
 namespace sins::ui::plot {
 
-/// Both return false and fill `error` when the file cannot be written.
+/// Each renders in memory and writes the file through io::writeFileAtomically: false with
+/// `error` (the path, what failed, "the previous file is unchanged") when it cannot be written.
 bool saveWidgetPng(QWidget* widget, const QString& path, QString* error = nullptr);
 bool saveWidgetSvg(QWidget* widget, const QString& path, const QString& title,
                    QString* error = nullptr);
@@ -34,5 +35,8 @@ class ExportTarget {
   virtual bool exportCsv(const QString& path, QString* error) = 0;
 };
 void runExportDialog(QWidget* parent, ExportTarget& target, const QString& suggested_name);
+/// Saves `target` to `path` by its suffix (png, svg, csv); a failure opens the error dialog
+/// (ui/panels/error_dialog.hpp) with the reason. True when the file was written.
+bool exportPlotTo(QWidget* parent, ExportTarget& target, const QString& path);
 
 }  // namespace sins::ui::plot

@@ -9,7 +9,6 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QSaveFile>
 #include <QSettings>
 #include <QSpinBox>
 #include <QSplitter>
@@ -22,6 +21,8 @@
 #include "core/analysis/noise_tuning.hpp"
 #include "io/analysis/characterization_json.hpp"
 #include "io/analysis/imu_csv_reader.hpp"
+#include "io/file/output_file.hpp"
+#include "ui/panels/error_dialog.hpp"
 #include "ui/plot/log_log_plot.hpp"
 
 namespace sins::ui {
@@ -83,13 +84,11 @@ void addAxisCurves(const analysis::AxisCharacterization& a, double scale, const 
   }
 }
 
-bool saveFile(const QString& path, const QByteArray& bytes, QString* error) {
-  QSaveFile f(path);
-  if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
-    *error = QObject::tr("cannot write '%1': %2").arg(path, f.errorString());
-    return false;
-  }
-  return true;
+bool saveFile(const QString& path, std::string_view bytes, QString* error) {
+  const std::string e = io::writeFileAtomically(path, bytes);
+  if (!e.empty())
+    *error = QString::fromStdString(e);
+  return e.empty();
 }
 
 }  // namespace
@@ -317,7 +316,8 @@ bool CharacterisationView::exportJson(const QString& path, QString* error) const
     return false;
   }
   const io::CharacterizationInput in{description_, qint64(samples_.size()), 0, 0};
-  return saveFile(path, QJsonDocument(io::characterizationJson(*result_, in)).toJson(), error);
+  const QByteArray json = QJsonDocument(io::characterizationJson(*result_, in)).toJson();
+  return saveFile(path, std::string_view(json.constData(), std::size_t(json.size())), error);
 }
 
 bool CharacterisationView::exportTuning(const QString& path, QString* error) const {
@@ -325,10 +325,7 @@ bool CharacterisationView::exportTuning(const QString& path, QString* error) con
     *error = tr("nothing analysed yet");
     return false;
   }
-  const std::string e = analysis::saveNoiseTuning(path.toStdString(), result_->tuning);
-  if (!e.empty())
-    *error = QString::fromStdString(e);
-  return e.empty();
+  return saveFile(path, analysis::formatNoiseTuning(result_->tuning), error);
 }
 
 void CharacterisationView::analyseFile() {
@@ -349,6 +346,15 @@ void CharacterisationView::analyseFile() {
   analyse(read.samples, path);
 }
 
+void CharacterisationView::reportSave(const QString& path, bool saved, const QString& error) {
+  if (saved) {
+    setStatus(tr("Saved %1").arg(path));
+    return;
+  }
+  setStatus(tr("Not saved: %1").arg(error));
+  showErrorDialog(this, tr("Not saved"), error);
+}
+
 void CharacterisationView::exportJsonDialog() {
   QSettings settings;
   const QString path = QFileDialog::getSaveFileName(
@@ -358,7 +364,8 @@ void CharacterisationView::exportJsonDialog() {
     return;
   settings.setValue(kFolderKey, QFileInfo(path).absolutePath());
   QString error;
-  setStatus(exportJson(path, &error) ? tr("Saved %1").arg(path) : tr("Not saved: %1").arg(error));
+  const bool saved = exportJson(path, &error);
+  reportSave(path, saved, error);
 }
 
 void CharacterisationView::exportTuningDialog() {
@@ -371,7 +378,8 @@ void CharacterisationView::exportTuningDialog() {
     return;
   settings.setValue(kFolderKey, QFileInfo(path).absolutePath());
   QString error;
-  setStatus(exportTuning(path, &error) ? tr("Saved %1").arg(path) : tr("Not saved: %1").arg(error));
+  const bool saved = exportTuning(path, &error);
+  reportSave(path, saved, error);
 }
 
 }  // namespace sins::ui

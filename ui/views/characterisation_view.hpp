@@ -75,6 +75,8 @@ class CharacterisationView : public QWidget {
   void updateCaptureStatus();
   void showResult(const analysis::Characterization& c);
   void setStatus(const QString& text);
+  /// Status line and, when not saved, the error dialog with the reason.
+  void reportSave(const QString& path, bool saved, const QString& error);
 
   bool capturing_ = false;
   std::vector<ImuSample> samples_;
