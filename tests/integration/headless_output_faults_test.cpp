@@ -32,7 +32,7 @@ std::map<QString, QByteArray> snapshot(const QString& dir) {
                   QDirIterator::Subdirectories);
   while (it.hasNext()) {
     const QString path = it.next();
-    if (it.fileName() == QLatin1String(sins::test::SmallDisk::fillerName()))
+    if (it.fileName() == QLatin1String(sins::testfs::SmallDisk::fillerName()))
       continue;
     QFile f(path);
     files[path] = it.fileInfo().isDir()         ? QByteArray("<folder>")
@@ -174,6 +174,14 @@ class HeadlessOutputFaults : public ::testing::Test {
     return sizes;
   }
 
+  /// The output the message names (which one ran out of room depends on the order).
+  static QString namedOutput(const RunResult& r, const QStringList& paths) {
+    for (const QString& p : paths)
+      if (r.err.contains(QStringLiteral("cannot write '%1'").arg(p)))
+        return p;
+    return {};
+  }
+
   /// The run failed as it must: exit 1, the file named, nothing changed under `root`.
   static void expectNothingChanged(const RunResult& r, const QString& named,
                                    const std::map<QString, QByteArray>& before, const QString& root,
@@ -225,7 +233,7 @@ class HeadlessOutputFaults : public ::testing::Test {
       QTemporaryDir dir;
       const QString ro = dir.path() + "/ro";
       ASSERT_TRUE(QDir().mkpath(ro));
-      sins::test::SmallDisk disk(ro.toStdString(), 1 << 20);
+      sins::testfs::SmallDisk disk(ro.toStdString(), 1 << 20);
       QStringList paths = pathsIn(cmd.fixed_folder ? ro : dir.path(), cmd);
       if (!cmd.fixed_folder)
         paths[i] = ro + "/" + cmd.outputs[i];
@@ -239,8 +247,13 @@ class HeadlessOutputFaults : public ::testing::Test {
         GTEST_SKIP() << "root without the right to mount: no read-only folder";
       }
       const auto before = snapshot(dir.path());
-      expectNothingChanged(run(cmd, paths), paths[i], before, dir.path(),
-                           (cmd.name + ": read-only folder for " + cmd.outputs[i]).toStdString());
+      const RunResult r = run(cmd, paths);
+      // demo: every output is in the read-only folder; the first it opens is named.
+      const QString named = cmd.fixed_folder ? namedOutput(r, paths) : paths[i];
+      expectNothingChanged(r, named, before, dir.path(),
+                           (cmd.name + ": read-only folder for " +
+                            (cmd.fixed_folder ? QStringLiteral("every output") : cmd.outputs[i]))
+                               .toStdString());
       if (!disk.mounted())
         ::chmod(ro.toLocal8Bit().constData(), 0755);
     }
@@ -259,7 +272,7 @@ class HeadlessOutputFaults : public ::testing::Test {
       QTemporaryDir dir;
       const QString small = dir.path() + "/small";
       ASSERT_TRUE(QDir().mkpath(small));
-      sins::test::SmallDisk disk(small.toStdString(), 16u << 20);
+      sins::testfs::SmallDisk disk(small.toStdString(), 16u << 20);
       const QStringList paths = pathsIn(small, cmd);
       for (const QString& p : paths)
         putPrevious(p);
@@ -274,20 +287,19 @@ class HeadlessOutputFaults : public ::testing::Test {
         ASSERT_TRUE(disk.fill(room));
         r = run(cmd, paths);
       } else {
-        const rlim_t limit = during ? rlim_t(largest / 2) : 0;
+        // monitor: the serial port's lock file (~70 bytes) must still be written; the session
+        // header alone is longer than 128 bytes.
+        const rlim_t before_limit = cmd.needs_device ? 128 : 0;
+        const rlim_t limit = during ? rlim_t(largest / 2) : before_limit;
         what = cmd.name.toStdString() + ": no mount (" + disk.whyNotMounted() + "), RLIMIT_FSIZE " +
                std::to_string(limit) + " bytes";
-        sins::test::FileSizeLimit fsize(limit);  // inherited by the child, like SIG_IGN
+        sins::testfs::FileSizeLimit fsize(limit);  // inherited by the child, like SIG_IGN
         ASSERT_TRUE(fsize.ok());
         r = run(cmd, paths);
       }
       std::printf("[output faults] %s: exit %d, %s", what.c_str(), r.exit_code,
                   r.err.toStdString().c_str());
-      // Which output ran out of room depends on the order; it is one of them, named.
-      QString named;
-      for (const QString& p : paths)
-        if (r.err.contains(QStringLiteral("cannot write '%1'").arg(p)))
-          named = p;
+      const QString named = namedOutput(r, paths);
       EXPECT_FALSE(named.isEmpty()) << what << ": no output named\n" << r.err.toStdString();
       expectNothingChanged(r, named, before, dir.path(), what);
     }

@@ -74,7 +74,7 @@ TEST(OutputFile, ReadOnlyFolderKeepsThePreviousFile) {
   QTemporaryDir dir;
   const QString ro = dir.filePath("ro");
   ASSERT_TRUE(QDir(dir.path()).mkdir("ro"));
-  test::SmallDisk disk(ro.toStdString(), 1 << 20);
+  testfs::SmallDisk disk(ro.toStdString(), 1 << 20);
   ASSERT_TRUE(put(ro + "/cal.json", "previous"));
   if (disk.mounted()) {
     ASSERT_TRUE(disk.setReadOnly(true));
@@ -104,7 +104,7 @@ TEST(OutputFile, FullDiskOrFileSizeLimitKeepsThePreviousFileAndLeavesNoPartialFi
   QTemporaryDir dir;
   const QString small = dir.filePath("small");
   ASSERT_TRUE(QDir(dir.path()).mkdir("small"));
-  test::SmallDisk disk(small.toStdString(), 256 << 10);
+  testfs::SmallDisk disk(small.toStdString(), 256 << 10);
   const QString path = small + "/track.csv";
   const QByteArray previous(10000, 'p');
   ASSERT_TRUE(put(path, previous));
@@ -115,11 +115,11 @@ TEST(OutputFile, FullDiskOrFileSizeLimitKeepsThePreviousFileAndLeavesNoPartialFi
       std::printf("[output] small tmpfs, %llu bytes left\n", static_cast<unsigned long long>(room));
       ASSERT_TRUE(disk.fill(room));
       e = writeFileAtomically(path, big);
-      ASSERT_TRUE(QFile::remove(small + "/" + test::SmallDisk::fillerName()));
+      ASSERT_TRUE(QFile::remove(small + "/" + testfs::SmallDisk::fillerName()));
     } else {
       std::printf("[output] no mount (%s): RLIMIT_FSIZE %llu bytes\n", disk.whyNotMounted().c_str(),
                   static_cast<unsigned long long>(room));
-      test::FileSizeLimit limit(room);
+      testfs::FileSizeLimit limit(room);
       ASSERT_TRUE(limit.ok());
       e = writeFileAtomically(path, big);
     }

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace sins::test {
+namespace sins::testfs {
 
 class SmallDisk {
  public:
@@ -105,4 +105,4 @@ class FileSizeLimit {
   bool ok_ = false;
 };
 
-}  // namespace sins::test
+}  // namespace sins::testfs

@@ -15,7 +15,7 @@ class PlotExportFaultsTest : public QObject {
   void initTestCase() { test::isolateSettings(); }
 
   void exportsWholeFilesOrShowsTheReason() {
-    TimeSeriesPlot plot(QStringLiteral("gyro"), QStringLiteral("rad/s"), QString());
+    plot::TimeSeriesPlot plot(QStringLiteral("gyro"), QStringLiteral("rad/s"), QString());
     plot.addTrace(QStringLiteral("x"), Qt::red);
     plot.setExternalClock(true);
     plot.resize(500, 300);

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "gui_test_support.hpp"
 #include "support/small_disk.hpp"
 
 namespace sins::ui::test {
@@ -28,6 +29,7 @@ inline QString takeErrorDialogText() {
     auto* box = qobject_cast<QMessageBox*>(w);
     if (box && box->objectName() == QLatin1String("errorDialog") && box->isVisible()) {
       text = box->text();
+      screenshot(box, QStringLiteral("error_dialog"));
       box->close();
     }
   }
@@ -73,7 +75,7 @@ inline void checkSaveFaults(const std::function<void(const QString&)>& save, con
   {
     const QString ro = dir.filePath(QStringLiteral("ro"));
     QVERIFY(QDir().mkpath(ro));
-    sins::test::SmallDisk disk(ro.toStdString(), 1 << 20);
+    sins::testfs::SmallDisk disk(ro.toStdString(), 1 << 20);
     const QString path = ro + QLatin1Char('/') + name;
     QVERIFY(putBytes(path, previous));
     if (disk.mounted())
@@ -94,7 +96,7 @@ inline void checkSaveFaults(const std::function<void(const QString&)>& save, con
   {
     const QString small = dir.filePath(QStringLiteral("small"));
     QVERIFY(QDir().mkpath(small));
-    sins::test::SmallDisk disk(small.toStdString(), 1 << 20);
+    sins::testfs::SmallDisk disk(small.toStdString(), 1 << 20);
     const QString path = small + QLatin1Char('/') + name;
     QVERIFY(putBytes(path, previous));
     if (disk.mounted()) {
@@ -102,7 +104,7 @@ inline void checkSaveFaults(const std::function<void(const QString&)>& save, con
       expectRefused(path, QStringLiteral("full tmpfs"),
                     "No space left on device; the previous file is unchanged");
     } else {
-      sins::test::FileSizeLimit limit(0);
+      sins::testfs::FileSizeLimit limit(0);
       QVERIFY(limit.ok());
       expectRefused(path, QStringLiteral("no mount, RLIMIT_FSIZE 0"),
                     "File too large; the previous file is unchanged");
