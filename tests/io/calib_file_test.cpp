@@ -98,7 +98,9 @@ TEST(CalibFile, JsonFileIsWrittenAtomicallyAndReadBack) {
   EXPECT_EQ(back.record.calibration.field_uT, 47.5);
 
   const std::string err = writeMagCalibrationJsonFile(dir.filePath("no/such/dir/x.json"), rec);
-  EXPECT_NE(err.find("cannot open"), std::string::npos) << err;
+  EXPECT_NE(err.find("cannot write '" + dir.filePath("no/such/dir/x.json").toStdString() + "'"),
+            std::string::npos)
+      << err;
   const MagCalibrationFileResult missing = readMagCalibrationJsonFile(dir.filePath("none.json"));
   EXPECT_FALSE(missing.ok);
   EXPECT_NE(missing.error.find("cannot open"), std::string::npos) << missing.error;
