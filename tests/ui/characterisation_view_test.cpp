@@ -17,6 +17,7 @@
 #include "app/headless/headless.hpp"
 #include "core/analysis/noise_tuning.hpp"
 #include "gui_test_support.hpp"
+#include "save_faults_support.hpp"
 #include "ui/main_window.hpp"
 #include "ui/plot/log_log_plot.hpp"
 #include "ui/views/characterisation_view.hpp"
@@ -126,6 +127,12 @@ class CharacterisationViewTest : public QObject {
     const analysis::NoiseTuningParse tuning = analysis::loadNoiseTuning(gui_tuning.toStdString());
     QVERIFY2(tuning.ok, tuning.error.c_str());
     QCOMPARE(tuning.tuning.sample_rate_hz, view->result()->tuning.sample_rate_hz);
+    // Exports that cannot be written: the error dialog with the reason, the previous file kept.
+    test::checkSaveFaults([&](const QString& path) { view->exportJsonTo(path); },
+                          QStringLiteral("noise.json"));
+    QVERIFY(view->statusText().contains(QStringLiteral("Not saved")));
+    test::checkSaveFaults([&](const QString& path) { view->exportTuningTo(path); },
+                          QStringLiteral("imu.tuning"));
 
     view->resize(1200, 820);
     QTest::qWait(300);

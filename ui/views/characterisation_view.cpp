@@ -355,6 +355,18 @@ void CharacterisationView::reportSave(const QString& path, bool saved, const QSt
   showErrorDialog(this, tr("Not saved"), error);
 }
 
+void CharacterisationView::exportJsonTo(const QString& path) {
+  QString error;
+  const bool saved = exportJson(path, &error);
+  reportSave(path, saved, error);
+}
+
+void CharacterisationView::exportTuningTo(const QString& path) {
+  QString error;
+  const bool saved = exportTuning(path, &error);
+  reportSave(path, saved, error);
+}
+
 void CharacterisationView::exportJsonDialog() {
   QSettings settings;
   const QString path = QFileDialog::getSaveFileName(
@@ -363,9 +375,7 @@ void CharacterisationView::exportJsonDialog() {
   if (path.isEmpty())
     return;
   settings.setValue(kFolderKey, QFileInfo(path).absolutePath());
-  QString error;
-  const bool saved = exportJson(path, &error);
-  reportSave(path, saved, error);
+  exportJsonTo(path);
 }
 
 void CharacterisationView::exportTuningDialog() {
@@ -377,9 +387,7 @@ void CharacterisationView::exportTuningDialog() {
   if (path.isEmpty())
     return;
   settings.setValue(kFolderKey, QFileInfo(path).absolutePath());
-  QString error;
-  const bool saved = exportTuning(path, &error);
-  reportSave(path, saved, error);
+  exportTuningTo(path);
 }
 
 }  // namespace sins::ui

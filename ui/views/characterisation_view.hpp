@@ -50,6 +50,10 @@ class CharacterisationView : public QWidget {
   /// Writes the noise JSON (same content as `characterize --out`) / the tuning file.
   bool exportJson(const QString& path, QString* error) const;
   bool exportTuning(const QString& path, QString* error) const;
+  /// What the export buttons do once a path is chosen: export, then the status line and, when
+  /// not saved, the error dialog with the reason.
+  void exportJsonTo(const QString& path);
+  void exportTuningTo(const QString& path);
 
  public slots:
   void onSamples(const sins::io::SampleBatch& batch);
