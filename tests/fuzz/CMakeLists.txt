@@ -49,7 +49,7 @@ if(SINS_BUILD_FUZZERS)
   if(SINS_WITH_QT)
     file(GLOB _calib_sources CONFIGURE_DEPENDS ${_root}/core/calib/*.cpp)
     add_library(sins_fuzz_calib STATIC ${_root}/io/calib/mag_calibration_file.cpp
-      ${_root}/io/file/write_fully.cpp ${_calib_sources})
+      ${_root}/io/file/output_file.cpp ${_calib_sources})
     sins_target_options(sins_fuzz_calib)
     target_include_directories(sins_fuzz_calib PUBLIC ${_root})
     target_link_libraries(sins_fuzz_calib PUBLIC Eigen3::Eigen sins_version Qt6::Core)
