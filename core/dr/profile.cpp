@@ -329,16 +329,6 @@ ProfileResult loadProfileFile(const std::string& path) {
   return parseProfile(buffer.str(), path);
 }
 
-std::string saveProfileFile(const std::string& path, const DeadReckoningProfile& profile) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    return path + ": cannot write the profile file";
-  }
-  out << formatProfile(profile);
-  out.close();
-  return out ? std::string{} : path + ": write failed";
-}
-
 std::vector<DeadReckoningProfile> builtinProfiles() {
   std::vector<DeadReckoningProfile> list;
 

@@ -35,8 +35,8 @@ ProfileResult parseProfile(std::string_view text, std::string_view source = "pro
 std::string formatProfile(const DeadReckoningProfile& profile);
 
 ProfileResult loadProfileFile(const std::string& path);
-/// Returns an empty string on success, else the error.
-std::string saveProfileFile(const std::string& path, const DeadReckoningProfile& profile);
+// No saveProfileFile here: files are written only through io::OutputFile (io/file), which
+// formatProfile's text goes to.
 
 /// Built-in profiles: "lab floor", "carpet", "cart", "foot-mounted".
 std::vector<DeadReckoningProfile> builtinProfiles();

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "core/dr/profile.hpp"
@@ -53,12 +54,12 @@ TEST(DrProfile, ShippedFilesAreTheBuiltins) {
   }
 }
 
-TEST(DrProfile, SaveAndLoadFile) {
+TEST(DrProfile, FormattedProfileLoadsBackFromAFile) {
   auto p = builtinProfile("carpet").profile;
   p.params.max_acc_m_s2 = 0.75;
   const std::string path =
       (std::filesystem::temp_directory_path() / "sins_dr_profile_test.profile").string();
-  ASSERT_EQ(saveProfileFile(path, p), "");
+  std::ofstream(path, std::ios::binary) << formatProfile(p);  // a fixture, not the app's writer
   const auto loaded = loadProfileFile(path);
   std::remove(path.c_str());
   ASSERT_TRUE(loaded.ok) << loaded.error;
