@@ -39,8 +39,13 @@ OutputFile::~OutputFile() {
 }
 
 bool OutputFile::open() {
+  // A link to a file is written through (the file it names is replaced, the link stays), as an
+  // editor would; the temporary file goes next to that file so the rename stays in one folder.
+  target_ = path_;
+  if (const QFileInfo info(path_); info.isSymLink() && !info.canonicalFilePath().isEmpty())
+    target_ = info.canonicalFilePath();
   struct stat st {};
-  if (::stat(nativePath(path_).constData(), &st) == 0) {
+  if (::stat(nativePath(target_).constData(), &st) == 0) {
     target_existed_ = true;
     if (S_ISDIR(st.st_mode))
       return fail("it is a folder", 0);
@@ -48,9 +53,9 @@ bool OutputFile::open() {
     if (!S_ISREG(st.st_mode))
       return fail("it is not a regular file", 0);
   }
-  const QString folder = QFileInfo(path_).absolutePath();
+  const QString folder = QFileInfo(target_).absolutePath();
   for (int attempt = 0; attempt < 100; ++attempt) {
-    temporary_ = path_ + QStringLiteral(".partial-") + randomSuffix();
+    temporary_ = target_ + QStringLiteral(".partial-") + randomSuffix();
     // 0666 and the umask, as for any new file; an existing target keeps its own mode below.
     fd_ = ::open(nativePath(temporary_).constData(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd_ >= 0 || errno != EEXIST)
@@ -120,13 +125,13 @@ bool OutputFile::commit() {
 bool OutputFile::renameIntoPlace() {
   if (committed_)
     return true;
-  if (::rename(nativePath(temporary_).constData(), nativePath(path_).constData()) != 0)
+  if (::rename(nativePath(temporary_).constData(), nativePath(target_).constData()) != 0)
     return fail("rename of '" + temporary_.toStdString() + "' failed", errno);
   committed_ = true;
   temporary_.clear();
   // The new directory entry reaches the disk too; a folder that cannot be synced (some
   // filesystems refuse fsync on directories) still has the renamed, complete file.
-  const int dir = ::open(nativePath(QFileInfo(path_).absolutePath()).constData(),
+  const int dir = ::open(nativePath(QFileInfo(target_).absolutePath()).constData(),
                          O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dir >= 0) {
     (void)::fsync(dir);

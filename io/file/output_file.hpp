@@ -5,7 +5,8 @@
 // untouched, or the complete new one, never a half-written file. Every write (byte for byte), the
 // sync, the close and the rename are checked; on any failure the temporary file is removed and
 // error() says which path, what failed (with the OS's reason) and "the previous file is
-// unchanged" (or "no file was created"). Several files that belong together: OutputTransaction.
+// unchanged" (or "no file was created"). A symbolic link to a file is written through: the file
+// it names is replaced, the link stays. Several files that belong together: OutputTransaction.
 #include <QString>
 
 #include <cstdint>
@@ -55,6 +56,7 @@ class OutputFile {
   void closeAndRemoveTemporary();
 
   QString path_;
+  QString target_;  ///< path_, or the file a symbolic link at path_ names
   QString temporary_;
   int fd_ = -1;
   bool target_existed_ = false;

@@ -29,7 +29,7 @@ bool OutputTransaction::commit() {
     if (!files_[i].target_existed_)
       continue;
     const QByteArray backup = QFile::encodeName(files_[i].temporary_ + QStringLiteral(".old"));
-    if (::link(QFile::encodeName(files_[i].path_).constData(), backup.constData()) == 0)
+    if (::link(QFile::encodeName(files_[i].target_).constData(), backup.constData()) == 0)
       backups[i] = backup;
   }
   std::size_t renamed = 0;
@@ -40,7 +40,7 @@ bool OutputTransaction::commit() {
     if (backups[i].isEmpty())
       continue;
     if (!all && i < renamed) {
-      if (::rename(backups[i].constData(), QFile::encodeName(files_[i].path_).constData()) != 0)
+      if (::rename(backups[i].constData(), QFile::encodeName(files_[i].target_).constData()) != 0)
         rollback_error_ += "; '" + files_[i].path_.toStdString() + "' could not be put back";
     } else {
       ::unlink(backups[i].constData());
@@ -49,7 +49,7 @@ bool OutputTransaction::commit() {
   if (!all) {
     for (std::size_t i = 0; i < renamed; ++i)
       if (!files_[i].target_existed_)
-        ::unlink(QFile::encodeName(files_[i].path_).constData());
+        ::unlink(QFile::encodeName(files_[i].target_).constData());
   }
   return all;
 }

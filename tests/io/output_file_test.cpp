@@ -5,6 +5,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QTemporaryDir>
 
 #include <sys/stat.h>
@@ -52,6 +53,28 @@ TEST(OutputFile, TargetIsUntouchedUntilCommitThenHoldsTheWholeNewFile) {
   }  // destroyed uncommitted
   EXPECT_EQ(readAll(path).size(), 3 << 20);
   EXPECT_EQ(listing(dir.path()), QStringList{"out.txt"});
+}
+
+TEST(OutputFile, ALinkToAFileIsWrittenThroughAndStaysALink) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(QDir(dir.path()).mkdir("real"));
+  const QString real = dir.filePath("real/cal.json"), link = dir.filePath("cal.json");
+  ASSERT_TRUE(put(real, "previous"));
+  ASSERT_TRUE(QFile::link(real, link));
+  ASSERT_EQ(writeFileAtomically(link, "new"), "");
+  EXPECT_TRUE(QFileInfo(link).isSymLink());
+  EXPECT_EQ(readAll(real), QByteArray("new"));
+  EXPECT_EQ(listing(dir.path()), (QStringList{"cal.json", "real"}));
+  EXPECT_EQ(listing(dir.filePath("real")), QStringList{"cal.json"});
+  // A failed write through the link: the file it names is unchanged, nothing is left beside it.
+  {
+    sins::testfs::FileSizeLimit limit(1);
+    ASSERT_TRUE(limit.ok());
+    const std::string e = writeFileAtomically(link, "longer than one byte");
+    EXPECT_NE(e.find("cannot write '" + link.toStdString() + "'"), std::string::npos) << e;
+  }
+  EXPECT_EQ(readAll(real), QByteArray("new"));
+  EXPECT_EQ(listing(dir.filePath("real")), QStringList{"cal.json"});
 }
 
 TEST(OutputFile, FolderMissingParentAndDeviceFailAtOpenWithThePathAndTheReason) {
