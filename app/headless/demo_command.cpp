@@ -5,12 +5,16 @@
 #include "app/headless/demo_command.hpp"
 
 #include <QDir>
+#include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTextStream>
 
 #include <cmath>
+#include <filesystem>
+#include <system_error>
 
 #include "app/headless/calibrate_report.hpp"
 #include "app/headless/command_support.hpp"
@@ -159,8 +163,13 @@ int runDemo(const QStringList& args) {
   if (!ok_number)
     return fail(kCommand, QStringLiteral("--seed must be a non-negative integer"));
   const QDir dir(parser.value(out_dir));
-  if (!QDir().mkpath(dir.path()))
-    return fail(kCommand, QStringLiteral("cannot create the folder '%1'").arg(dir.path()));
+  std::error_code mkdir_error;
+  std::filesystem::create_directories(QFile::encodeName(dir.path()).toStdString(), mkdir_error);
+  if (mkdir_error || !QFileInfo(dir.path()).isDir())
+    return fail(kCommand,
+                QStringLiteral("cannot create the folder '%1': %2")
+                    .arg(dir.path(), QString::fromStdString(mkdir_error ? mkdir_error.message()
+                                                                        : "not a folder")));
   QTextStream cout(stdout);
   // Every output all or nothing (docs/headless.md); the track and summary open before the work.
   io::OutputTransaction files;

@@ -138,11 +138,11 @@ int runMonitor(const QStringList& args) {
   if (source.state() == io::SourceState::Error)
     return fail(kCommand, source.stateReason());
   // Link changes (lost, reconnecting, stalled) are worth a line each once we are running.
-  QObject::connect(&source, &io::DataSource::stateChanged,
-                   [&](io::SourceState state, const QString& reason) {
-                     QTextStream(stderr) << "sins-studio monitor: " << io::sourceStateName(state)
-                                         << ": " << reason << "\n";
-                   });
+  const QMetaObject::Connection link_lines = QObject::connect(
+      &source, &io::DataSource::stateChanged, [&](io::SourceState state, const QString& reason) {
+        QTextStream(stderr) << "sins-studio monitor: " << io::sourceStateName(state) << ": "
+                            << reason << "\n";
+      });
 
   const QString record_path = parser.value(record);
   if (parser.isSet(record)) {
@@ -200,6 +200,8 @@ int runMonitor(const QStringList& args) {
   QCoreApplication::exec();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
+  // Our own stop is not a link change: no "disconnected: stopped" line before the result.
+  QObject::disconnect(link_lines);
   source.stop();
 
   const bool recorded = parser.isSet(record);

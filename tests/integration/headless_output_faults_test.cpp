@@ -187,6 +187,8 @@ class HeadlessOutputFaults : public ::testing::Test {
                                    const std::map<QString, QByteArray>& before, const QString& root,
                                    const std::string& what) {
     EXPECT_EQ(r.exit_code, 1) << what << "\n" << r.err.toStdString();
+    EXPECT_EQ(r.err.trimmed().count(QLatin1Char('\n')), 0) << what << ": one line on stderr\n"
+                                                           << r.err.toStdString();
     EXPECT_TRUE(r.err.contains(QStringLiteral("cannot write '%1'").arg(named)))
         << what << ": the message must name " << named.toStdString() << "\n"
         << r.err.toStdString();
@@ -215,7 +217,7 @@ class HeadlessOutputFaults : public ::testing::Test {
       expectNothingChanged(run(cmd, paths), paths[i], before, dir.path(),
                            (cmd.name + ": a folder as " + cmd.outputs[i]).toStdString());
       if (cmd.fixed_folder)
-        continue;  // demo creates --out-dir itself: its outputs share one folder
+        continue;  // demo: its outputs share --out-dir, which it creates (below)
 
       // Output i's parent does not exist.
       QTemporaryDir dir2;
@@ -227,6 +229,20 @@ class HeadlessOutputFaults : public ::testing::Test {
       before = snapshot(dir2.path());
       expectNothingChanged(run(cmd, paths), paths[i], before, dir2.path(),
                            (cmd.name + ": missing parent of " + cmd.outputs[i]).toStdString());
+    }
+    if (cmd.fixed_folder) {
+      // demo creates a missing --out-dir and its parents; one that cannot be created (a file
+      // where a parent folder should be) is refused before anything is written.
+      QTemporaryDir dir;
+      const QString file = dir.path() + "/plain_file";
+      putPrevious(file);
+      const QString out_dir = file + "/demo";
+      const auto before = snapshot(dir.path());
+      const RunResult r = run(cmd, pathsIn(out_dir, cmd));
+      EXPECT_EQ(r.exit_code, 1) << r.err.toStdString();
+      EXPECT_TRUE(r.err.contains(QStringLiteral("cannot create the folder '%1'").arg(out_dir)))
+          << r.err.toStdString();
+      EXPECT_TRUE(snapshot(dir.path()) == before);
     }
     // A read-only folder: output i (for demo: every output) and its previous file in it.
     for (int i = 0; i < (cmd.fixed_folder ? 1 : n); ++i) {
