@@ -218,7 +218,7 @@ class CalibSessionTest : public QObject {
       test::checkSaveFaults(
           [&, format = format](const QString& path) {
             wizard.exportPage()->requestExport(format, path);
-            QVERIFY(wizard.exportPage()->statusText().contains(QStringLiteral("Not saved")));
+            return wizard.exportPage()->statusText().contains(QStringLiteral("Saved "));
           },
           QString::fromLatin1(name));
       if (QTest::currentTestFailed())

@@ -128,11 +128,21 @@ class CharacterisationViewTest : public QObject {
     QVERIFY2(tuning.ok, tuning.error.c_str());
     QCOMPARE(tuning.tuning.sample_rate_hz, view->result()->tuning.sample_rate_hz);
     // Exports that cannot be written: the error dialog with the reason, the previous file kept.
-    test::checkSaveFaults([&](const QString& path) { view->exportJsonTo(path); },
-                          QStringLiteral("noise.json"));
-    QVERIFY(view->statusText().contains(QStringLiteral("Not saved")));
-    test::checkSaveFaults([&](const QString& path) { view->exportTuningTo(path); },
-                          QStringLiteral("imu.tuning"));
+    const auto reportedSaved = [&] {
+      return view->statusText().startsWith(QStringLiteral("Saved"));
+    };
+    test::checkSaveFaults(
+        [&](const QString& path) {
+          view->exportJsonTo(path);
+          return reportedSaved();
+        },
+        QStringLiteral("noise.json"));
+    test::checkSaveFaults(
+        [&](const QString& path) {
+          view->exportTuningTo(path);
+          return reportedSaved();
+        },
+        QStringLiteral("imu.tuning"));
 
     view->resize(1200, 820);
     QTest::qWait(300);

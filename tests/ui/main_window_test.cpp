@@ -13,6 +13,7 @@
 #include <QtTest/QtTest>
 
 #include "gui_test_support.hpp"
+#include "save_faults_support.hpp"
 #include "sins/version.hpp"
 #include "ui/gl/attitude_gl_view.hpp"
 #include "ui/main_window.hpp"
@@ -198,6 +199,11 @@ class MainWindowTest : public QObject {
     QVERIFY(!panel->loadProfile(dir.filePath("bad.json"), &error));
     QVERIFY(error.contains(QStringLiteral("ahrs_mode")));
     QCOMPARE(panel->settings().ahrs_mode, AhrsMode::kSeed);  // unchanged
+    // A profile that cannot be saved: the error dialog with the reason, the previous file kept.
+    test::checkSaveFaults([&](const QString& path) { return panel->saveProfileTo(path); },
+                          QStringLiteral("profile.json"));
+    if (QTest::currentTestFailed())
+      return;
 
     QSignalSpy reset_spy(&window, &MainWindow::resetTrackRequested);
     QSignalSpy reinit_spy(&window, &MainWindow::reinitialiseRequested);

@@ -41,7 +41,7 @@ class PlotExportFaultsTest : public QObject {
 
     for (const char* name : {"plot.png", "plot.svg", "plot.csv"}) {
       test::checkSaveFaults(
-          [&](const QString& path) { QVERIFY(!plot::exportPlotTo(&plot, plot, path)); },
+          [&](const QString& path) { return plot::exportPlotTo(&plot, plot, path); },
           QString::fromLatin1(name));
       if (QTest::currentTestFailed())
         return;

@@ -135,12 +135,7 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
     if (path.isEmpty())
       return;
     remember(path);
-    QString error;
-    const bool saved = saveProfile(path, &error);
-    profile_status_->setText(saved ? tr("Saved %1").arg(QFileInfo(path).fileName())
-                                   : tr("Not saved: %1").arg(error));
-    if (!saved)
-      showErrorDialog(this, tr("Profile not saved"), error);
+    saveProfileTo(path);
   });
 
   auto* layout = new QVBoxLayout(this);
@@ -201,6 +196,16 @@ bool ParametersPanel::saveProfile(const QString& path, QString* error) const {
   if (!e.empty() && error)
     *error = QString::fromStdString(e);
   return e.empty();
+}
+
+bool ParametersPanel::saveProfileTo(const QString& path) {
+  QString error;
+  const bool saved = saveProfile(path, &error);
+  profile_status_->setText(saved ? tr("Saved %1").arg(QFileInfo(path).fileName())
+                                 : tr("Not saved: %1").arg(error));
+  if (!saved)
+    showErrorDialog(this, tr("Profile not saved"), error);
+  return saved;
 }
 
 bool ParametersPanel::loadProfile(const QString& path, QString* error) {

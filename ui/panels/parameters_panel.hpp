@@ -22,6 +22,8 @@ class ParametersPanel : public QWidget {
   void setSettings(const FusionSettings& settings);  ///< emits settingsChanged once
 
   bool saveProfile(const QString& path, QString* error) const;
+  /// What "Save profile" does after its file dialog: save, status line, error dialog on failure.
+  bool saveProfileTo(const QString& path);
   bool loadProfile(const QString& path, QString* error);
 
   QComboBox* ahrsModeCombo() const { return ahrs_mode_; }
