@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/calib/mag_metrics.hpp"
+#include "core/calib/mag_screening.hpp"
 #include "core/calib/quadric_fit.hpp"
 
 namespace sins::calib {
@@ -111,34 +112,16 @@ bool magModelFromName(const std::string& name, MagModel* model) {
   return false;
 }
 
-MagCalibrationResult calibrateMagnetometer(std::span<const Eigen::Vector3d> points,
-                                           const MagCalibrationParams& params,
-                                           std::span<const Eigen::Vector3d> acc_sensor) {
+namespace {
+
+// The fit proper, on screened (finite, plausible) points.
+MagCalibrationResult fitScreened(std::span<const Eigen::Vector3d> points,
+                                 const MagCalibrationParams& params,
+                                 std::span<const Eigen::Vector3d> acc_sensor) {
   const std::size_t n = points.size();
   if (n < kMinPoints) {
     return failure(printf2("only %.0f points: at least %.0f are needed for a calibration",
                            static_cast<double>(n), static_cast<double>(kMinPoints)));
-  }
-  if (!acc_sensor.empty() && acc_sensor.size() != n) {
-    return failure(
-        printf2("%.0f accelerometer samples for %.0f magnetometer points: they must "
-                "be paired one to one",
-                static_cast<double>(acc_sensor.size()), static_cast<double>(n)));
-  }
-  std::size_t bad = 0;
-  std::size_t first_bad = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!points[i].allFinite()) {
-      if (bad++ == 0) {
-        first_bad = i;
-      }
-    }
-  }
-  if (bad > 0) {
-    return failure(
-        printf2("%.0f points contain NaN or infinite values (the first is point "
-                "%.0f); remove invalid samples before fitting",
-                static_cast<double>(bad), static_cast<double>(first_bad)));
   }
   // Conditioning on all points is kept for the refits: the origin only has to stay inside the
   // ellipsoid (see quadric_fit.hpp), which dropping a few outliers does not change.
@@ -231,6 +214,53 @@ MagCalibrationResult calibrateMagnetometer(std::span<const Eigen::Vector3d> poin
   r.metrics.condition_number = fit.condition_number;
   r.metrics.hard_iron_sigma_uT = fit.hard_iron_sigma_uT;
   r.acceptance = judgeMagCalibration(r.metrics, params);
+  return r;
+}
+
+}  // namespace
+
+MagCalibrationResult calibrateMagnetometer(std::span<const Eigen::Vector3d> points,
+                                           const MagCalibrationParams& params,
+                                           std::span<const Eigen::Vector3d> acc_sensor) {
+  const std::size_t n = points.size();
+  if (!acc_sensor.empty() && acc_sensor.size() != n) {
+    return failure(
+        printf2("%.0f accelerometer samples for %.0f magnetometer points: they must "
+                "be paired one to one",
+                static_cast<double>(acc_sensor.size()), static_cast<double>(n)));
+  }
+  const MagScreening screening = screenMagPoints(points);
+  if (screening.rejected() == 0) {
+    return fitScreened(points, params, acc_sensor);
+  }
+  if (static_cast<double>(screening.rejected()) >
+      params.max_outlier_fraction * static_cast<double>(n)) {
+    return failure(screening.describe() +
+                   printf2(": more than %.0f %% of the %.0f points; check the sensor, its "
+                           "wiring and the recording's units",
+                           100.0 * params.max_outlier_fraction, static_cast<double>(n)));
+  }
+  std::vector<Eigen::Vector3d> kept_points;
+  std::vector<Eigen::Vector3d> kept_acc;
+  kept_points.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (screening.keep[i]) {
+      kept_points.push_back(points[i]);
+      if (!acc_sensor.empty()) {
+        kept_acc.push_back(acc_sensor[i]);
+      }
+    }
+  }
+  MagCalibrationResult r = fitScreened(kept_points, params, kept_acc);
+  r.screening = screening.describe();
+  if (!r.ok) {
+    r.error = r.screening + "; then: " + r.error;
+    return r;
+  }
+  r.metrics.sample_count = n;
+  r.metrics.outlier_count = n - r.metrics.inlier_count;
+  r.metrics.nonfinite_count = screening.nonfinite_count;
+  r.metrics.far_count = screening.far_count;
   return r;
 }
 

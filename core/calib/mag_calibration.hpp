@@ -83,18 +83,20 @@ struct FieldStats {
 constexpr double kNotAvailable = std::numeric_limits<double>::quiet_NaN();
 
 struct MagCalibrationMetrics {
-  std::size_t sample_count = 0;    ///< points given
-  std::size_t inlier_count = 0;    ///< points used by the final fit
-  std::size_t outlier_count = 0;   ///< points rejected as disturbances
-  double field_uT = 0.0;           ///< fitted (or reference) field strength
-  double fit_error_uT = 0.0;       ///< RMS of |m_cal| - field over inliers, uT
-  double fit_error_percent = 0.0;  ///< the same relative to the field, %
-  double variance_percent = 0.0;   ///< std/mean of |m_cal| over inliers, %
-  double gaps_percent = 0.0;       ///< % of the 100 cells (calibrated directions) without a point
-  double wobble_percent = 0.0;     ///< |mean of per-cell mean m_cal| / field, %
-  FieldStats raw_field;            ///< |m_raw| of all points (before calibration)
-  FieldStats calibrated_field;     ///< |m_cal| of the inliers (after calibration)
-  double condition_number = 0.0;   ///< of the conditioned normal matrix of the final fit
+  std::size_t sample_count = 0;     ///< points given
+  std::size_t inlier_count = 0;     ///< points used by the final fit
+  std::size_t outlier_count = 0;    ///< all points not used (screened + residual outliers)
+  std::size_t nonfinite_count = 0;  ///< screened out before the fit: NaN or infinite
+  std::size_t far_count = 0;        ///< screened out before the fit: far outside the field
+  double field_uT = 0.0;            ///< fitted (or reference) field strength
+  double fit_error_uT = 0.0;        ///< RMS of |m_cal| - field over inliers, uT
+  double fit_error_percent = 0.0;   ///< the same relative to the field, %
+  double variance_percent = 0.0;    ///< std/mean of |m_cal| over inliers, %
+  double gaps_percent = 0.0;        ///< % of the 100 cells (calibrated directions) without a point
+  double wobble_percent = 0.0;      ///< |mean of per-cell mean m_cal| / field, %
+  FieldStats raw_field;             ///< |m_raw| of the points that passed screening
+  FieldStats calibrated_field;      ///< |m_cal| of the inliers (after calibration)
+  double condition_number = 0.0;    ///< of the conditioned normal matrix of the final fit
   Eigen::Vector3d hard_iron_sigma_uT = Eigen::Vector3d::Zero();  ///< 1-sigma of b per axis
   double dip_angle_mean_deg = kNotAvailable;                     ///< with accelerometer data only
   double dip_angle_std_deg = kNotAvailable;  ///< spread of the dip angle, with accel only
@@ -114,9 +116,14 @@ struct MagCalibrationResult {
   MagCalibrationMetrics metrics;
   MagAcceptance acceptance;
   std::string model_reason;  ///< why this model was used
+  /// The points rejected before the fit, in words ("3 samples far outside the field (...),
+  /// rejected"); empty when none were. The counts are in metrics.
+  std::string screening;
 };
 
-/// Fits a calibration to raw magnetometer points (uT, sensor frame). Optional accelerometer
+/// Fits a calibration to raw magnetometer points (uT, sensor frame). Points that cannot be
+/// measurements (non-finite, far outside the field: mag_screening.hpp) are rejected first, then
+/// the model is chosen and fitted, then residual outliers are rejected. Optional accelerometer
 /// specific force (any unit, same length as points, taken at the same instants) adds the
 /// dip-angle metrics. Never throws for bad input: ok = false with the reason in error.
 MagCalibrationResult calibrateMagnetometer(std::span<const Eigen::Vector3d> points_uT,

@@ -21,16 +21,43 @@ TEST(CalibDegenerate, TooFewPoints) {
   expectError(calibrateMagnetometer({}), "only 0 points");
 }
 
-TEST(CalibDegenerate, NaNAndInfinity) {
-  auto pts = test::sphereCloud(test::harshTruth(), 200, 0.015, 2);
+TEST(CalibDegenerate, NaNAndInfinityAreRejectedByName) {
+  const auto clean = test::sphereCloud(test::harshTruth(), 200, 0.015, 2);
+  auto pts = clean;
   pts[17].y() = std::numeric_limits<double>::quiet_NaN();
-  expectError(calibrateMagnetometer(pts),
-              "1 points contain NaN or infinite values (the first is point 17)");
+  MagCalibrationResult r = calibrateMagnetometer(pts);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.metrics.nonfinite_count, 1u);
+  EXPECT_EQ(r.metrics.sample_count, 200u);
+  EXPECT_EQ(r.metrics.inlier_count + r.metrics.outlier_count, 200u);
+  EXPECT_NE(r.screening.find("1 sample not finite (NaN or infinite; the first is sample 17), "
+                             "rejected"),
+            std::string::npos)
+      << r.screening;
+  // The result is the fit without that point.
+  std::vector<Eigen::Vector3d> without(clean);
+  without.erase(without.begin() + 17);
+  const MagCalibrationResult expected = calibrateMagnetometer(without);
+  EXPECT_LT((r.calibration.hard_iron_uT - expected.calibration.hard_iron_uT).norm(), 1e-12);
+
   pts[17].y() = 1.0;
   pts[3].z() = std::numeric_limits<double>::infinity();
   pts[150].x() = -std::numeric_limits<double>::infinity();
-  expectError(calibrateMagnetometer(pts),
-              "2 points contain NaN or infinite values (the first is point 3)");
+  r = calibrateMagnetometer(pts);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.metrics.nonfinite_count, 2u);
+  EXPECT_NE(r.screening.find("2 samples not finite (NaN or infinite; the first is sample 3)"),
+            std::string::npos)
+      << r.screening;
+}
+
+TEST(CalibDegenerate, MostlyInvalidPointsFailNamingTheCause) {
+  auto pts = test::sphereCloud(test::harshTruth(), 200, 0.015, 4);
+  for (std::size_t i = 0; i < 80; ++i) {
+    pts[i] = Eigen::Vector3d(1e30, -1e30, 1e30);
+  }
+  expectError(calibrateMagnetometer(pts), "80 samples far outside the field");
+  expectError(calibrateMagnetometer(pts), "more than 25 % of the 200 points");
 }
 
 TEST(CalibDegenerate, CoplanarCircle) {

@@ -1,8 +1,10 @@
 // Real raw magnetometer (HMC5883L turned through a full sphere, ../shared/data).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -58,6 +60,62 @@ TEST(CalibRealData, Hmc5883lFullSphereSpreadShrinksTenfold) {
   EXPECT_GT(r.calibration.field_uT, 22.0);
   EXPECT_LT(r.calibration.field_uT, 67.0);
 }
+
+std::string hmcPath() {
+  return std::string(SINS_SHARED_DATA_DIR) + "/hmc5883l_full_sphere.csv";
+}
+
+// The issue's variants of the HMC5883L file: one bad row inserted where t = 53.4 s would be.
+struct BadRow {
+  const char* name;
+  Eigen::Vector3d point_uT;
+  const char* message;  ///< what the screening must say
+};
+
+class CalibRealDataBadRow : public ::testing::TestWithParam<BadRow> {};
+
+TEST_P(CalibRealDataBadRow, Hmc5883lCalibratesAsCleanAndNamesTheRejectedSample) {
+  if (!std::ifstream(hmcPath())) {
+    GTEST_SKIP() << "not found: " << hmcPath();
+  }
+  const auto clean = readMagCsv(hmcPath());
+  ASSERT_EQ(clean.size(), 8190u);
+  auto pts = clean;
+  const std::size_t at = 4000;  // 53.4 s at 75 Hz
+  pts.insert(pts.begin() + at, GetParam().point_uT);
+  const MagCalibrationResult ref = calibrateMagnetometer(clean);
+  const MagCalibrationResult r = calibrateMagnetometer(pts);
+  ASSERT_TRUE(ref.ok && r.ok) << r.error;
+  std::printf("[ metrics  ] %s: %s; b diff %.3g uT, spread %.4f %% (clean %.4f %%)\n",
+              GetParam().name, r.screening.c_str(),
+              (r.calibration.hard_iron_uT - ref.calibration.hard_iron_uT).norm(),
+              r.metrics.variance_percent, ref.metrics.variance_percent);
+  EXPECT_TRUE(r.acceptance.accepted);
+  EXPECT_EQ(r.calibration.model, MagModel::kFull);
+  EXPECT_LT((r.calibration.hard_iron_uT - ref.calibration.hard_iron_uT).cwiseAbs().maxCoeff(),
+            0.05);
+  EXPECT_LT(std::abs(r.metrics.variance_percent - ref.metrics.variance_percent), 0.01);
+  EXPECT_NEAR(r.metrics.gaps_percent, ref.metrics.gaps_percent, 1e-9);
+  EXPECT_EQ(r.metrics.sample_count, 8191u);
+  EXPECT_EQ(r.metrics.outlier_count, ref.metrics.outlier_count + 1);
+  EXPECT_NE(r.screening.find(GetParam().message), std::string::npos) << r.screening;
+  EXPECT_NE(r.screening.find("the first is sample 4000"), std::string::npos) << r.screening;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    IssueVariants, CalibRealDataBadRow,
+    ::testing::Values(
+        BadRow{"spike", Eigen::Vector3d(1000, 0, 0), "1 sample far outside the field"},
+        BadRow{"1e30", Eigen::Vector3d(1e30, 1e30, 1e30), "1 sample far outside the field"},
+        BadRow{"1e300", Eigen::Vector3d(1e300, 1e300, 1e300), "1 sample far outside the field"},
+        BadRow{"nan",
+               Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(),
+                               std::numeric_limits<double>::quiet_NaN(),
+                               std::numeric_limits<double>::quiet_NaN()),
+               "1 sample not finite"}),
+    [](const auto& info) {
+      return std::string("row_") + (info.param.name[0] == '1' ? "x" : "") + info.param.name;
+    });
 
 }  // namespace
 }  // namespace sins::calib
