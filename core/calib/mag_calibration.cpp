@@ -171,7 +171,7 @@ MagCalibrationResult fitScreened(std::span<const Eigen::Vector3d> points,
   std::vector<double> residual(n);
   for (int iteration = 0; fit.ok && iteration < params.outlier_iterations; ++iteration) {
     for (std::size_t i = 0; i < n; ++i) {
-      residual[i] = fit.calibration.apply(points[i]).norm();
+      residual[i] = fit.calibration.applyInSensorFrame(points[i]).norm();
     }
     const double median = medianOf(residual);
     std::vector<double> deviation(n);

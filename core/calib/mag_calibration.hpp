@@ -65,10 +65,20 @@ struct MagCalibration {
   Eigen::Vector3d hard_iron_uT = Eigen::Vector3d::Zero();     ///< ellipsoid centre b, uT
   double field_uT = 0.0;                                      ///< calibrated field strength, uT
   MagModel model = MagModel::kFull;                           ///< model that produced it
+  /// The board: magnetometer axes into the IMU body frame, a signed permutation (how the chip
+  /// is mounted; axis_map.hpp), then the small fixed rotation between the two chips (measured
+  /// from still poses: mag_alignment.hpp). Identity: the sensor frame is the body frame.
+  Eigen::Matrix3d axis_map_body_sensor = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d alignment_body = Eigen::Matrix3d::Identity();
 
-  /// m_cal = W (m_raw - b), uT.
-  Eigen::Vector3d apply(const Eigen::Vector3d& m_raw_uT) const {
+  /// Calibrated field in the magnetometer's own axes: W (m_raw - b), uT.
+  Eigen::Vector3d applyInSensorFrame(const Eigen::Vector3d& m_raw_uT) const {
     return soft_iron_W * (m_raw_uT - hard_iron_uT);
+  }
+  /// Calibrated field in the IMU body frame: alignment * axis_map * W (m_raw - b), uT. This is
+  /// where the board description reaches every consumer of raw samples.
+  Eigen::Vector3d apply(const Eigen::Vector3d& m_raw_uT) const {
+    return alignment_body * (axis_map_body_sensor * applyInSensorFrame(m_raw_uT));
   }
 };
 
