@@ -3,12 +3,15 @@
 
 #include <QTextStream>
 
+#include <optional>
 #include <vector>
 
 #include "app/headless/calibrate_report.hpp"
 #include "app/headless/command_support.hpp"
 #include "app/headless/headless.hpp"
 #include "app/headless/sensor_input.hpp"
+#include "core/calib/axis_map.hpp"
+#include "core/calib/mag_alignment.hpp"
 #include "core/calib/mag_calibration.hpp"
 
 namespace sins::headless {
@@ -23,6 +26,38 @@ struct Points {
   std::vector<Eigen::Vector3d> acc_m_s2;
   bool acc_for_all = true;
 };
+
+/// Measures the magnetometer-to-IMU alignment when every point has an accelerometer sample: a
+/// fitting axis map gets the measured rotation, a wrong one fails the acceptance by name.
+void addAlignment(const Points& points, calib::MagCalibrationResult* r,
+                  io::MagCalibrationRecord* record, std::string* note) {
+  if (!points.acc_for_all || points.acc_m_s2.empty())
+    return;
+  std::vector<Eigen::Vector3d> m_sensor;
+  m_sensor.reserve(points.mag_uT.size());
+  for (const auto& m : points.mag_uT)
+    m_sensor.push_back(r->calibration.applyInSensorFrame(m));
+  const calib::MagAlignmentResult a =
+      calib::estimateMagAlignment(m_sensor, points.acc_m_s2, r->calibration.axis_map_body_sensor);
+  if (!a.ok) {
+    *note = "alignment not measured: " + a.error;
+    return;
+  }
+  *note = "alignment: " + a.message;
+  if (!a.given_map_fits) {
+    r->acceptance.failed_checks.push_back("axis map: " + a.message);
+    r->acceptance.accepted = false;
+    record->accepted = false;
+    record->failed_checks = r->acceptance.failed_checks;
+    return;
+  }
+  if (a.axis_map_body_sensor == r->calibration.axis_map_body_sensor) {
+    r->calibration.alignment_body = a.alignment_body;
+    record->calibration.alignment_body = a.alignment_body;
+    record->alignment_residual_deg = a.residual_deg;
+    record->alignment_sigma_deg = a.alignment_sigma_deg;
+  }
+}
 
 }  // namespace
 
@@ -51,15 +86,35 @@ int runCalibrate(const QStringList& args) {
       QStringLiteral("UT"));
   const QCommandLineOption cycle_count(
       QStringLiteral("cycle-count"),
-      QStringLiteral("RM3100 cycle count the points were taken with (default 200)."),
-      QStringLiteral("N"), QStringLiteral("200"));
+      QStringLiteral("RM3100 cycle count the points were taken with (default: unknown; the C "
+                     "header then has no counts gain)."),
+      QStringLiteral("N"));
+  const QCommandLineOption device(QStringLiteral("device"),
+                                  QStringLiteral("Magnetometer name for the files (default "
+                                                 "unknown)."),
+                                  QStringLiteral("NAME"), QStringLiteral("unknown"));
+  const QCommandLineOption axis_map(
+      QStringLiteral("axis-map"),
+      QStringLiteral("Magnetometer axes in the IMU body frame, one signed sensor axis per body "
+                     "axis (default +x,+y,+z; e.g. +y,-x,+z)."),
+      QStringLiteral("MAP"), QStringLiteral("+x,+y,+z"));
+  const QCommandLineOption motioncal(QStringLiteral("motioncal"),
+                                     QStringLiteral("Also write MotionCal's 68-byte packet."),
+                                     QStringLiteral("cal.bin"));
+  const QCommandLineOption header_time(
+      QStringLiteral("header-time"),
+      QStringLiteral("Put the creation time in the C header's comment (default: the header "
+                     "depends only on the calibration)."));
   const SensorInputOptions input_options;
   input_options.addTo(parser);
-  parser.addOptions({out, c_header, ini, model, field, cycle_count});
+  parser.addOptions(
+      {out, c_header, ini, motioncal, header_time, model, field, cycle_count, device, axis_map});
   if (const auto code = parseCommandLine(
           parser, args, kCommand,
           QStringLiteral("--input FILE [--format auto|csv|raw|session] --out cal.json "
-                         "[--c-header cal.h] [--ini cal.ini] [--model auto|offset|diagonal|full]")))
+                         "[--c-header cal.h] [--ini cal.ini] [--motioncal cal.bin] "
+                         "[--model auto|offset|diagonal|full] [--device NAME] [--cycle-count N] "
+                         "[--axis-map +x,+y,+z]")))
     return *code;
   if (!input_options.hasInput(parser) || !parser.isSet(out))
     return fail(kCommand, QStringLiteral("--input and --out are required (see --help)"));
@@ -77,9 +132,16 @@ int runCalibrate(const QStringList& args) {
     if (!ok_number || !(params.reference_field_uT > 0.0))
       return fail(kCommand, QStringLiteral("--field must be a positive field strength in uT"));
   }
-  const uint cc = parser.value(cycle_count).toUInt(&ok_number);
-  if (!ok_number || cc == 0 || cc > 65535)
-    return fail(kCommand, QStringLiteral("--cycle-count must be an integer in 1..65535"));
+  std::optional<std::uint16_t> cc;
+  if (parser.isSet(cycle_count)) {
+    const uint n = parser.value(cycle_count).toUInt(&ok_number);
+    if (!ok_number || n == 0 || n > 65535)
+      return fail(kCommand, QStringLiteral("--cycle-count must be an integer in 1..65535"));
+    cc = static_cast<std::uint16_t>(n);
+  }
+  const auto map = calib::parseAxisMap(parser.value(axis_map).toStdString(), &error);
+  if (!map)
+    return fail(kCommand, "--axis-map: " + error);
 
   Points points;
   bool have_acc = false;
@@ -108,12 +170,18 @@ int runCalibrate(const QStringList& args) {
   const std::span<const Eigen::Vector3d> acc =
       points.acc_for_all ? std::span<const Eigen::Vector3d>(points.acc_m_s2)
                          : std::span<const Eigen::Vector3d>();
-  const calib::MagCalibrationResult r = calib::calibrateMagnetometer(points.mag_uT, params, acc);
+  calib::MagCalibrationResult r = calib::calibrateMagnetometer(points.mag_uT, params, acc);
   if (!r.ok)
     return fail(kCommand, "fit failed: " + r.error);
+  r.calibration.axis_map_body_sensor = *map;
+  io::MagCalibrationRecord record =
+      io::makeMagCalibrationRecord(r, cc, parser.value(device).toStdString());
+  std::string alignment_note;
+  addAlignment(points, &r, &record, &alignment_note);
 
-  CalibrationOutputs outputs{parser.value(out), parser.value(c_header), parser.value(ini)};
-  error = writeCalibrationFiles(r, static_cast<std::uint16_t>(cc), outputs);
+  const CalibrationOutputs outputs{parser.value(out), parser.value(c_header), parser.value(ini),
+                                   parser.value(motioncal), parser.isSet(header_time)};
+  error = writeCalibrationFiles(record, outputs);
   if (!error.empty())
     return fail(kCommand, error);
 
@@ -122,12 +190,17 @@ int runCalibrate(const QStringList& args) {
        << in.mag_samples << " magnetometer samples";
   if (in.bad_rows > 0)
     cout << ", " << in.bad_rows << " bad rows skipped";
-  cout << ")\n" << QString::fromStdString(calibrationReport(r));
+  cout << ")\n";
+  if (!alignment_note.empty())
+    cout << QString::fromStdString(alignment_note) << "\n";
+  cout << QString::fromStdString(calibrationReport(r));
   cout << "written: " << outputs.json;
   if (!outputs.c_header.isEmpty())
     cout << ", " << outputs.c_header;
   if (!outputs.ini.isEmpty())
     cout << ", " << outputs.ini;
+  if (!outputs.motioncal.isEmpty())
+    cout << ", " << outputs.motioncal;
   cout << "\n";
   cout.flush();
   if (!r.acceptance.accepted) {

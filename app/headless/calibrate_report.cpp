@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "app/headless/command_support.hpp"
-#include "io/calib/mag_calibration_file.hpp"
+#include "core/calib/motioncal_packet.hpp"
 
 namespace sins::headless {
 namespace {
@@ -24,9 +24,14 @@ std::string calibrationReport(const calib::MagCalibrationResult& r) {
   const auto& c = r.calibration;
   std::string s;
   s += std::string("model: ") + calib::magModelName(c.model) + " (" + r.model_reason + ")\n";
-  s += line("points: %.0f (%.0f used, %.0f outliers rejected)\n",
-            static_cast<double>(m.sample_count), static_cast<double>(m.inlier_count),
-            static_cast<double>(m.outlier_count));
+  s += line("points: %.0f (%.0f used, %.0f rejected)\n", static_cast<double>(m.sample_count),
+            static_cast<double>(m.inlier_count), static_cast<double>(m.outlier_count));
+  if (!r.screening.empty())
+    s += "screened out: " + r.screening + "\n";
+  const std::size_t residual_outliers = m.outlier_count - m.nonfinite_count - m.far_count;
+  if (residual_outliers > 0)
+    s += line("residual outliers: %.0f samples off the fitted ellipsoid, rejected\n",
+              static_cast<double>(residual_outliers));
   s += line("hard iron b: %.3f %.3f %.3f uT\n", c.hard_iron_uT.x(), c.hard_iron_uT.y(),
             c.hard_iron_uT.z());
   for (int i = 0; i < 3; ++i)
@@ -50,9 +55,8 @@ std::string calibrationReport(const calib::MagCalibrationResult& r) {
   return s;
 }
 
-std::string writeCalibrationFiles(const calib::MagCalibrationResult& r, std::uint16_t cycle_count,
+std::string writeCalibrationFiles(const io::MagCalibrationRecord& record,
                                   const CalibrationOutputs& out) {
-  const io::MagCalibrationRecord record = io::makeMagCalibrationRecord(r, cycle_count);
   // All texts first, then the files: a failure part-way removes what this call wrote.
   struct Item {
     QString path;
@@ -60,9 +64,13 @@ std::string writeCalibrationFiles(const calib::MagCalibrationResult& r, std::uin
   };
   std::vector<Item> items{{out.json, io::magCalibrationToJson(record)}};
   if (!out.c_header.isEmpty())
-    items.push_back({out.c_header, io::magCalibrationToCHeader(record)});
+    items.push_back({out.c_header, io::magCalibrationToCHeader(record, out.header_time)});
   if (!out.ini.isEmpty())
     items.push_back({out.ini, io::magCalibrationToIni(record)});
+  if (!out.motioncal.isEmpty()) {
+    const calib::MotionCalPacket p = calib::motionCalPacket(record.calibration);
+    items.push_back({out.motioncal, std::string(p.begin(), p.end())});
+  }
   std::vector<QString> written;
   for (const Item& item : items) {
     const bool existed = QFile::exists(item.path);

@@ -8,13 +8,16 @@
 #include <vector>
 
 #include "core/calib/mag_calibration.hpp"
+#include "io/calib/mag_calibration_file.hpp"
 
 namespace sins::headless {
 
 struct CalibrationOutputs {
-  QString json;      ///< required
-  QString c_header;  ///< empty: not written
-  QString ini;       ///< empty: not written
+  QString json;              ///< required
+  QString c_header;          ///< empty: not written
+  QString ini;               ///< empty: not written
+  QString motioncal;         ///< MotionCal's 68-byte packet; empty: not written
+  bool header_time = false;  ///< the creation time in the C header's comment
 };
 
 /// Human-readable metrics and verdict (several lines, each ending in '\n').
@@ -22,7 +25,7 @@ std::string calibrationReport(const calib::MagCalibrationResult& r);
 
 /// Writes every requested file (each atomically). Empty string on success, else the reason; on
 /// failure no file of this call is left behind.
-std::string writeCalibrationFiles(const calib::MagCalibrationResult& r, std::uint16_t cycle_count,
+std::string writeCalibrationFiles(const io::MagCalibrationRecord& record,
                                   const CalibrationOutputs& out);
 
 }  // namespace sins::headless

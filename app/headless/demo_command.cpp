@@ -182,8 +182,12 @@ int runDemo(const QStringList& args) {
     return fail(kCommand, "calibration fit failed: " + cal.error);
   const CalibrationOutputs cal_files{dir.filePath(QStringLiteral("calibration.json")),
                                      dir.filePath(QStringLiteral("calibration.h")),
-                                     dir.filePath(QStringLiteral("calibration.ini"))};
-  error = writeCalibrationFiles(cal, device.mag.cycle_count, cal_files);
+                                     dir.filePath(QStringLiteral("calibration.ini")),
+                                     {},
+                                     false};
+  error = writeCalibrationFiles(
+      io::makeMagCalibrationRecord(cal, device.mag.cycle_count, "PNI RM3100 (simulated)"),
+      cal_files);
   if (!error.empty())
     return fail(kCommand, error);
   cout << "== calibration tumble (" << tumble.mag.size() << " magnetometer samples)\n"

@@ -59,7 +59,7 @@ bool loadCalibration(const QString& path, calib::MagCalibration* calibration, bo
     *error = "cannot open calibration '" + path.toStdString() + "': no such file";
     return false;
   }
-  const io::MagCalibrationFileResult r = io::readMagCalibrationJsonFile(path);
+  const io::MagCalibrationFileResult r = io::readMagCalibrationFile(path);
   if (!r.ok) {
     // One line: the first few problems (the reader lists every field it rejects).
     std::vector<std::string> problems;

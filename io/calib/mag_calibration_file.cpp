@@ -1,6 +1,7 @@
 #include "io/calib/mag_calibration_file.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <QDateTime>
 #include <QFile>
 #include <QJsonArray>
@@ -14,6 +15,8 @@
 #include <limits>
 #include <sstream>
 
+#include "core/calib/axis_map.hpp"
+#include "core/device/rm3100.hpp"
 #include "io/file/write_fully.hpp"
 #include "sins/version.hpp"
 
@@ -24,7 +27,7 @@ namespace {
 constexpr double kMaxExactCount = 9007199254740992.0;
 
 constexpr const char* kFormatName = "sins-studio magnetometer calibration";
-constexpr int kFormatVersion = 1;
+constexpr int kFormatVersion = 2;  // 2: device, board, cycle count may be "unknown"
 constexpr const char* kModelText = "m_cal = W (m_raw - b)";
 
 // 17 significant digits, locale independent (Qt sets the C locale from the environment).
@@ -89,7 +92,41 @@ std::string validateCalibration(const calib::MagCalibration& cal) {
   if (!(cal.field_uT > 0.0)) {
     errors += "field_uT: must be a positive number of microtesla\n";
   }
+  if (!calib::isSignedPermutation(cal.axis_map_body_sensor)) {
+    errors += "axis_map: must be a signed axis permutation such as +y,-x,+z\n";
+  }
+  const Eigen::Matrix3d& A = cal.alignment_body;
+  if (!A.allFinite() || (A * A.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-5 ||
+      A.determinant() < 0.0) {
+    errors += "alignment_body: must be a rotation matrix\n";
+  }
   return errors;
+}
+
+std::string cycleCountText(const std::optional<std::uint16_t>& cc) {
+  return cc ? std::to_string(*cc) : std::string("unknown");
+}
+
+// "unknown" or a whole number 1..65535; false for anything else.
+bool parseCycleCount(const std::string& text, std::optional<std::uint16_t>* cc) {
+  if (text == "unknown") {
+    cc->reset();
+    return true;
+  }
+  double v = 0.0;
+  if (!parseDouble(text, &v) || v < 1.0 || v > 65535.0 || v != std::floor(v)) {
+    return false;
+  }
+  *cc = static_cast<std::uint16_t>(v);
+  return true;
+}
+
+std::string rowMajor(const Eigen::Matrix3d& M, const char* separator) {
+  std::string s;
+  for (int k = 0; k < 9; ++k) {
+    s += number17(M(k / 3, k % 3)) + (k < 8 ? separator : "");
+  }
+  return s;
 }
 
 MagCalibrationFileResult finish(MagCalibrationRecord record, std::string errors) {
@@ -115,6 +152,14 @@ QJsonValue jsonNumber(double v) {
 
 QJsonArray jsonVector(const Eigen::Vector3d& v) {
   return {v.x(), v.y(), v.z()};
+}
+
+QJsonArray jsonMatrix(const Eigen::Matrix3d& M) {
+  QJsonArray rows;
+  for (int i = 0; i < 3; ++i) {
+    rows.append(QJsonArray{M(i, 0), M(i, 1), M(i, 2)});
+  }
+  return rows;
 }
 
 QJsonObject jsonFieldStats(const calib::FieldStats& s) {
@@ -196,6 +241,26 @@ class JsonReader {
     const auto v = numbers(key, 3);
     return {v[0], v[1], v[2]};
   }
+  /// 3 rows of 3 finite numbers, row-major; the identity after an error.
+  std::vector<double> matrix(const char* key) {
+    const QJsonValue w = obj_.value(key);
+    std::vector<double> out;
+    bool good = w.isArray() && w.toArray().size() == 3;
+    for (int i = 0; good && i < 3; ++i) {
+      const QJsonValue row = w.toArray().at(i);
+      good = row.isArray() && row.toArray().size() == 3;
+      for (int j = 0; good && j < 3; ++j) {
+        const QJsonValue e = row.toArray().at(j);
+        good = e.isDouble() && std::isfinite(e.toDouble());
+        out.push_back(e.toDouble());
+      }
+    }
+    if (!good) {
+      fail(key, "must be 3 rows of 3 finite numbers");
+      return {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    }
+    return out;
+  }
   QJsonObject object(const char* key) {
     const QJsonValue v = obj_.value(key);
     if (!v.isObject()) {
@@ -226,7 +291,8 @@ calib::FieldStats readFieldStats(JsonReader& parent, const char* key, std::strin
 }  // namespace
 
 MagCalibrationRecord makeMagCalibrationRecord(const calib::MagCalibrationResult& result,
-                                              std::uint16_t rm3100_cycle_count) {
+                                              std::optional<std::uint16_t> rm3100_cycle_count,
+                                              std::string device) {
   MagCalibrationRecord r;
   r.calibration = result.calibration;
   r.metrics = result.metrics;
@@ -234,6 +300,7 @@ MagCalibrationRecord makeMagCalibrationRecord(const calib::MagCalibrationResult&
   r.accepted = result.acceptance.accepted;
   r.failed_checks = result.acceptance.failed_checks;
   r.rm3100_cycle_count = rm3100_cycle_count;
+  r.device = device.empty() ? "unknown" : std::move(device);
   r.created_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
   r.app_version = kVersion;
   return r;
@@ -242,10 +309,7 @@ MagCalibrationRecord makeMagCalibrationRecord(const calib::MagCalibrationResult&
 std::string magCalibrationToJson(const MagCalibrationRecord& rec) {
   const calib::MagCalibration& cal = rec.calibration;
   const calib::MagCalibrationMetrics& m = rec.metrics;
-  QJsonArray W;
-  for (int i = 0; i < 3; ++i) {
-    W.append(QJsonArray{cal.soft_iron_W(i, 0), cal.soft_iron_W(i, 1), cal.soft_iron_W(i, 2)});
-  }
+  const QJsonArray W = jsonMatrix(cal.soft_iron_W);
   QJsonArray cells;
   for (int c : m.cell_counts) {
     cells.append(c);
@@ -282,10 +346,22 @@ std::string magCalibrationToJson(const MagCalibrationRecord& rec) {
                             {"hard_iron", "uT"},
                             {"soft_iron", "dimensionless"},
                             {"field", "uT"}}},
-      {"sensor", QJsonObject{{"device", "PNI RM3100"},
-                             {"frame", "magnetometer sensor frame"},
-                             {"axis_order", QJsonArray{"X", "Y", "Z"}},
-                             {"rm3100_cycle_count", static_cast<int>(rec.rm3100_cycle_count)}}},
+      {"sensor",
+       QJsonObject{{"device", QString::fromStdString(rec.device)},
+                   {"frame", "magnetometer sensor frame"},
+                   {"axis_order", QJsonArray{"X", "Y", "Z"}},
+                   {"rm3100_cycle_count",
+                    rec.rm3100_cycle_count ? QJsonValue(static_cast<int>(*rec.rm3100_cycle_count))
+                                           : QJsonValue("unknown")}}},
+      {"board",
+       QJsonObject{
+           {"model", "m_body = alignment_body * axis_map * m_cal"},
+           {"axis_map", QString::fromStdString(calib::axisMapText(cal.axis_map_body_sensor))},
+           {"alignment_body", jsonMatrix(cal.alignment_body)},
+           {"alignment_residual_deg", jsonNumber(rec.alignment_residual_deg)},
+           {"alignment_sigma_deg", rec.alignment_sigma_deg.allFinite()
+                                       ? QJsonValue(jsonVector(rec.alignment_sigma_deg))
+                                       : QJsonValue()}}},
       {"hard_iron_uT", jsonVector(cal.hard_iron_uT)},
       {"soft_iron_W", W},
       {"soft_iron_layout", "row-major, W[row][column]"},
@@ -351,8 +427,9 @@ MagCalibrationFileResult magCalibrationFromJson(const std::string& json) {
   if (root.raw("format").toString() != QLatin1String(kFormatName)) {
     root.fail("format", std::string("must be \"") + kFormatName + "\"");
   }
-  if (root.raw("format_version").toInt(-1) != kFormatVersion) {
-    root.fail("format_version", "must be " + std::to_string(kFormatVersion));
+  const int version = root.raw("format_version").toInt(-1);
+  if (version != 1 && version != kFormatVersion) {
+    root.fail("format_version", "must be 1 or " + std::to_string(kFormatVersion));
   }
   if (root.raw("model").toString() != QLatin1String(kModelText)) {
     root.fail("model", std::string("must be \"") + kModelText + "\"");
@@ -363,29 +440,37 @@ MagCalibrationFileResult magCalibrationFromJson(const std::string& json) {
   }
   {
     JsonReader sensor(root.object("sensor"), "sensor.", &errors);
-    const double cc = sensor.number("rm3100_cycle_count");
-    if (cc < 1.0 || cc > 65535.0 || cc != std::floor(cc)) {
-      sensor.fail("rm3100_cycle_count", "must be a whole number from 1 to 65535");
+    const QJsonValue cc = sensor.raw("rm3100_cycle_count");
+    const std::string cc_text = cc.isString() ? cc.toString().toStdString()
+                                              : number17(cc.isDouble() ? cc.toDouble() : -1.0);
+    if (!parseCycleCount(cc_text, &rec.rm3100_cycle_count)) {
+      sensor.fail("rm3100_cycle_count", "must be \"unknown\" or a whole number from 1 to 65535");
+    }
+    rec.device = sensor.raw("device").isString() ? sensor.text("device") : "unknown";
+  }
+  if (root.raw("board").isObject()) {  // absent in version 1: the sensor frame is the body frame
+    JsonReader board(root.object("board"), "board.", &errors);
+    const std::string map = board.text("axis_map");
+    std::string why;
+    if (const auto P = calib::parseAxisMap(map, &why)) {
+      rec.calibration.axis_map_body_sensor = *P;
     } else {
-      rec.rm3100_cycle_count = static_cast<std::uint16_t>(cc);
+      board.fail("axis_map", why);
+    }
+    const std::vector<double> a = board.matrix("alignment_body");
+    for (int k = 0; k < 9; ++k) {
+      rec.calibration.alignment_body(k / 3, k % 3) = a[static_cast<std::size_t>(k)];
+    }
+    rec.alignment_residual_deg = board.number("alignment_residual_deg", true);
+    if (!board.raw("alignment_sigma_deg").isNull()) {
+      rec.alignment_sigma_deg = board.vector3("alignment_sigma_deg");
     }
   }
   rec.calibration.hard_iron_uT = root.vector3("hard_iron_uT");
   {
-    const QJsonValue w = root.raw("soft_iron_W");
-    bool good = w.isArray() && w.toArray().size() == 3;
-    for (int i = 0; good && i < 3; ++i) {
-      const QJsonValue row = w.toArray().at(i);
-      good = row.isArray() && row.toArray().size() == 3;
-      for (int j = 0; good && j < 3; ++j) {
-        const QJsonValue e = row.toArray().at(j);
-        good = e.isDouble() && std::isfinite(e.toDouble());
-        rec.calibration.soft_iron_W(i, j) = e.toDouble();
-      }
-    }
-    if (!good) {
-      root.fail("soft_iron_W", "must be 3 rows of 3 finite numbers");
-      rec.calibration.soft_iron_W.setIdentity();
+    const std::vector<double> w = root.matrix("soft_iron_W");
+    for (int k = 0; k < 9; ++k) {
+      rec.calibration.soft_iron_W(k / 3, k % 3) = w[static_cast<std::size_t>(k)];
     }
   }
   rec.calibration.field_uT = root.number("field_uT");
@@ -440,27 +525,91 @@ MagCalibrationFileResult magCalibrationFromJson(const std::string& json) {
 
 // ---- C header -------------------------------------------------------------------------------
 
-std::string magCalibrationToCHeader(const MagCalibrationRecord& rec) {
-  const calib::MagCalibration& cal = rec.calibration;
-  std::ostringstream h;
-  h << "/* Magnetometer calibration, generated by SINS Studio " << rec.app_version << " on "
-    << rec.created_utc << ".\n"
-    << " * Model: m_cal = W (m_raw - b), all in microtesla (uT), in the RM3100 sensor frame,\n"
-    << " * axis order X, Y, Z. W = mag_soft_iron (row-major), b = mag_hard_iron.\n"
-    << " * Fit model " << calib::magModelName(cal.model) << ", " << rec.metrics.sample_count
-    << " samples, accepted: " << (rec.accepted ? "yes" : "no") << ". */\n"
-    << "#ifndef SINS_MAG_CALIBRATION_H\n#define SINS_MAG_CALIBRATION_H\n\n"
-    << "#define MAG_CAL_RM3100_CYCLE_COUNT " << rec.rm3100_cycle_count << "\n\n"
-    << "static const float mag_field_uT = " << cFloatLiteral(cal.field_uT) << ";\n"
-    << "static const float mag_hard_iron[3] = {" << cFloatLiteral(cal.hard_iron_uT.x()) << ", "
-    << cFloatLiteral(cal.hard_iron_uT.y()) << ", " << cFloatLiteral(cal.hard_iron_uT.z()) << "};\n"
-    << "static const float mag_soft_iron[3][3] = {\n";
+namespace {
+
+void cMatrix(std::ostringstream& h, const char* name, const Eigen::Matrix3d& M) {
+  h << "static const float " << name << "[3][3] = {\n";
   for (int i = 0; i < 3; ++i) {
-    h << "    {" << cFloatLiteral(cal.soft_iron_W(i, 0)) << ", "
-      << cFloatLiteral(cal.soft_iron_W(i, 1)) << ", " << cFloatLiteral(cal.soft_iron_W(i, 2)) << "}"
-      << (i < 2 ? "," : "") << "\n";
+    h << "    {" << cFloatLiteral(M(i, 0)) << ", " << cFloatLiteral(M(i, 1)) << ", "
+      << cFloatLiteral(M(i, 2)) << "}" << (i < 2 ? "," : "") << "\n";
   }
-  h << "};\n\n#endif /* SINS_MAG_CALIBRATION_H */\n";
+  h << "};\n";
+}
+
+// Doubles are exact in the header text; the C code sees them rounded to float.
+constexpr const char* kCApply = R"(
+/* m_body = A P W (m_raw - b), uT. */
+static inline void sins_mag_cal_apply_uT(const float m_raw_uT[3], float m_body_uT[3]) {
+  float d[3];
+  float s[3];
+  int i;
+  for (i = 0; i < 3; ++i) {
+    d[i] = m_raw_uT[i] - sins_mag_cal_hard_iron_uT[i];
+  }
+  for (i = 0; i < 3; ++i) {
+    s[i] = sins_mag_cal_soft_iron[i][0] * d[0] + sins_mag_cal_soft_iron[i][1] * d[1] +
+           sins_mag_cal_soft_iron[i][2] * d[2];
+  }
+  for (i = 0; i < 3; ++i) {
+    m_body_uT[i] = sins_mag_cal_body_from_sensor[i][0] * s[0] +
+                   sins_mag_cal_body_from_sensor[i][1] * s[1] +
+                   sins_mag_cal_body_from_sensor[i][2] * s[2];
+  }
+}
+)";
+
+constexpr const char* kCApplyCounts = R"(
+/* The same from RM3100 result counts (X, Y, Z) at SINS_MAG_CAL_RM3100_CYCLE_COUNT. */
+static inline void sins_mag_cal_apply_counts(const int32_t counts[3], float m_body_uT[3]) {
+  float m_uT[3];
+  int i;
+  for (i = 0; i < 3; ++i) {
+    m_uT[i] = (float)counts[i] / SINS_MAG_CAL_COUNTS_PER_UT;
+  }
+  sins_mag_cal_apply_uT(m_uT, m_body_uT);
+}
+)";
+
+}  // namespace
+
+std::string magCalibrationToCHeader(const MagCalibrationRecord& rec, bool with_time) {
+  const calib::MagCalibration& cal = rec.calibration;
+  const std::optional<double> gain =
+      rec.rm3100_cycle_count ? rm3100::gainLsbPerMicroTesla(*rec.rm3100_cycle_count) : std::nullopt;
+  std::ostringstream h;
+  h << "/* Magnetometer calibration for " << rec.device << ", generated by SINS Studio "
+    << rec.app_version << (with_time ? " on " + rec.created_utc : std::string()) << ".\n"
+    << " * m_body = A P W (m_raw - b), microtesla (uT): W = sins_mag_cal_soft_iron (row-major),\n"
+    << " * b = sins_mag_cal_hard_iron_uT in the sensor's axes X, Y, Z; A P =\n"
+    << " * sins_mag_cal_body_from_sensor (axis map " << calib::axisMapText(cal.axis_map_body_sensor)
+    << ", then the measured alignment).\n"
+    << " * Fit model " << calib::magModelName(cal.model) << ", " << rec.metrics.sample_count
+    << " samples. Define SINS_MAG_CAL_REQUIRE_ACCEPTED to refuse a rejected calibration. */\n"
+    << "#ifndef SINS_MAG_CALIBRATION_H\n#define SINS_MAG_CALIBRATION_H\n\n"
+    << "#include <stdint.h>\n\n"
+    << "#define SINS_MAG_CAL_ACCEPTED " << (rec.accepted ? 1 : 0) << "\n"
+    << "#if defined(SINS_MAG_CAL_REQUIRE_ACCEPTED) && !SINS_MAG_CAL_ACCEPTED\n"
+    << "#error \"SINS Studio rejected this magnetometer calibration: calibrate again\"\n"
+    << "#endif\n\n"
+    << "#define SINS_MAG_CAL_AXIS_MAP \"" << calib::axisMapText(cal.axis_map_body_sensor) << "\"\n"
+    << "#define SINS_MAG_CAL_RM3100_CYCLE_COUNT " << cycleCountText(rec.rm3100_cycle_count) << "\n";
+  if (gain) {
+    h << "#define SINS_MAG_CAL_COUNTS_PER_UT " << cFloatLiteral(*gain) << "\n";
+  } else {
+    h << "/* RM3100 cycle count unknown or not in the datasheet: no counts gain, no counts apply. "
+         "*/\n";
+  }
+  h << "#define SINS_MAG_CAL_FIELD_UT " << cFloatLiteral(cal.field_uT) << "\n\n"
+    << "static const float sins_mag_cal_hard_iron_uT[3] = {" << cFloatLiteral(cal.hard_iron_uT.x())
+    << ", " << cFloatLiteral(cal.hard_iron_uT.y()) << ", " << cFloatLiteral(cal.hard_iron_uT.z())
+    << "};\n";
+  cMatrix(h, "sins_mag_cal_soft_iron", cal.soft_iron_W);
+  cMatrix(h, "sins_mag_cal_body_from_sensor", cal.alignment_body * cal.axis_map_body_sensor);
+  h << kCApply;
+  if (gain) {
+    h << kCApplyCounts;
+  }
+  h << "\n#endif /* SINS_MAG_CALIBRATION_H */\n";
   return h.str();
 }
 
@@ -478,26 +627,66 @@ MagCalibrationFileResult magCalibrationFromCHeader(const std::string& header) {
       out->assign(n, 0.0);
     }
   };
+  // The rest of the line after "#define NAME ".
+  auto define = [&](const std::string& name) -> std::optional<std::string> {
+    const std::string key = "#define " + name + " ";
+    const std::size_t at = header.find(key);
+    if (at == std::string::npos) {
+      errors += name + ": missing\n";
+      return std::nullopt;
+    }
+    const std::size_t from = at + key.size();
+    return header.substr(from, header.find('\n', from) - from);
+  };
   std::vector<double> v;
-  initialiser("mag_field_uT", 1, &v);
-  rec.calibration.field_uT = v[0];
-  initialiser("mag_hard_iron[3]", 3, &v);
+  if (const auto field = define("SINS_MAG_CAL_FIELD_UT")) {
+    if (!parseNumberList(*field, &v) || v.size() != 1) {
+      errors += "SINS_MAG_CAL_FIELD_UT: not a number\n";
+    } else {
+      rec.calibration.field_uT = v[0];
+    }
+  }
+  initialiser("sins_mag_cal_hard_iron_uT[3]", 3, &v);
   rec.calibration.hard_iron_uT = Eigen::Vector3d(v[0], v[1], v[2]);
-  initialiser("mag_soft_iron[3][3]", 9, &v);
+  initialiser("sins_mag_cal_soft_iron[3][3]", 9, &v);
   for (int k = 0; k < 9; ++k) {
     rec.calibration.soft_iron_W(k / 3, k % 3) = v[static_cast<std::size_t>(k)];
   }
-  const std::string cc_key = "#define MAG_CAL_RM3100_CYCLE_COUNT";
-  const std::size_t cc_at = header.find(cc_key);
-  double cc = 0.0;
-  if (cc_at == std::string::npos ||
-      !parseDouble(
-          header.substr(cc_at + cc_key.size(), header.find('\n', cc_at) - cc_at - cc_key.size()),
-          &cc) ||
-      cc < 1.0 || cc > 65535.0) {
-    errors += "MAG_CAL_RM3100_CYCLE_COUNT: missing or not a whole number from 1 to 65535\n";
-  } else {
-    rec.rm3100_cycle_count = static_cast<std::uint16_t>(cc);
+  initialiser("sins_mag_cal_body_from_sensor[3][3]", 9, &v);
+  Eigen::Matrix3d body_from_sensor;
+  for (int k = 0; k < 9; ++k) {
+    body_from_sensor(k / 3, k % 3) = v[static_cast<std::size_t>(k)];
+  }
+  if (const auto map = define("SINS_MAG_CAL_AXIS_MAP")) {
+    std::string why;
+    const std::string unquoted = map->size() >= 2 && map->front() == '"' && map->back() == '"'
+                                     ? map->substr(1, map->size() - 2)
+                                     : *map;
+    if (const auto P = calib::parseAxisMap(unquoted, &why)) {
+      rec.calibration.axis_map_body_sensor = *P;
+      rec.calibration.alignment_body = body_from_sensor * P->transpose();
+    } else {
+      errors += "SINS_MAG_CAL_AXIS_MAP: " + why + "\n";
+    }
+  }
+  if (const auto cc = define("SINS_MAG_CAL_RM3100_CYCLE_COUNT")) {
+    if (!parseCycleCount(*cc, &rec.rm3100_cycle_count)) {
+      errors +=
+          "SINS_MAG_CAL_RM3100_CYCLE_COUNT: must be unknown or a whole number from 1 to "
+          "65535\n";
+    }
+  }
+  if (const auto accepted = define("SINS_MAG_CAL_ACCEPTED")) {
+    if (*accepted != "0" && *accepted != "1") {
+      errors += "SINS_MAG_CAL_ACCEPTED: must be 0 or 1\n";
+    }
+    rec.accepted = *accepted == "1";
+  }
+  const std::string for_device = "calibration for ";
+  const std::size_t d = header.find(for_device);
+  if (d != std::string::npos) {
+    const std::size_t from = d + for_device.size();
+    rec.device = header.substr(from, header.find(", generated", from) - from);
   }
   return finish(std::move(rec), std::move(errors));
 }
@@ -508,17 +697,19 @@ std::string magCalibrationToIni(const MagCalibrationRecord& rec) {
   const calib::MagCalibration& cal = rec.calibration;
   std::ostringstream s;
   s << "; SINS Studio magnetometer calibration: m_cal = W (m_raw - b), microtesla (uT),\n"
-    << "; RM3100 sensor frame, axis order X Y Z; soft_iron_W is row-major.\n"
+    << "; sensor frame, axis order X Y Z; soft_iron_W is row-major. m_body = alignment_body *\n"
+    << "; axis_map * m_cal (alignment_body row-major).\n"
     << "[mag_calibration]\n"
+    << "accepted=" << (rec.accepted ? 1 : 0) << "\n"
+    << "device=" << rec.device << "\n"
+    << "rm3100_cycle_count=" << cycleCountText(rec.rm3100_cycle_count) << "\n"
     << "model=" << calib::magModelName(cal.model) << "\n"
     << "field_uT=" << number17(cal.field_uT) << "\n"
     << "hard_iron_uT=" << number17(cal.hard_iron_uT.x()) << " " << number17(cal.hard_iron_uT.y())
     << " " << number17(cal.hard_iron_uT.z()) << "\n"
-    << "soft_iron_W=";
-  for (int k = 0; k < 9; ++k) {
-    s << number17(cal.soft_iron_W(k / 3, k % 3)) << (k < 8 ? " " : "\n");
-  }
-  s << "rm3100_cycle_count=" << rec.rm3100_cycle_count << "\n"
+    << "soft_iron_W=" << rowMajor(cal.soft_iron_W, " ") << "\n"
+    << "axis_map=" << calib::axisMapText(cal.axis_map_body_sensor) << "\n"
+    << "alignment_body=" << rowMajor(cal.alignment_body, " ") << "\n"
     << "sample_count=" << rec.metrics.sample_count << "\n"
     << "created_utc=" << rec.created_utc << "\n"
     << "app_version=" << rec.app_version << "\n";
@@ -548,14 +739,20 @@ MagCalibrationFileResult magCalibrationFromIni(const std::string& ini) {
       entries.emplace_back(line.substr(0, eq), line.substr(eq + 1));
     }
   }
-  auto value = [&](const std::string& key) -> const std::string* {
+  auto find = [&](const std::string& key) -> const std::string* {
     for (const auto& [k, v] : entries) {
       if (k == key) {
         return &v;
       }
     }
-    errors += key + ": missing from [mag_calibration]\n";
     return nullptr;
+  };
+  auto value = [&](const std::string& key) -> const std::string* {
+    const std::string* v = find(key);
+    if (!v) {
+      errors += key + ": missing from [mag_calibration]\n";
+    }
+    return v;
   };
   auto numbers = [&](const std::string& key, std::size_t n) {
     std::vector<double> v;
@@ -568,6 +765,15 @@ MagCalibrationFileResult magCalibrationFromIni(const std::string& ini) {
     v.resize(n, 0.0);
     return v;
   };
+  if (const std::string* a = value("accepted")) {
+    if (*a != "0" && *a != "1") {
+      errors += "accepted: must be 0 or 1\n";
+    }
+    rec.accepted = *a == "1";
+  }
+  if (const std::string* d = find("device")) {
+    rec.device = *d;
+  }
   if (const std::string* m = value("model")) {
     if (!calib::magModelFromName(*m, &rec.calibration.model) ||
         rec.calibration.model == calib::MagModel::kAuto) {
@@ -581,11 +787,24 @@ MagCalibrationFileResult magCalibrationFromIni(const std::string& ini) {
   for (int k = 0; k < 9; ++k) {
     rec.calibration.soft_iron_W(k / 3, k % 3) = w[static_cast<std::size_t>(k)];
   }
-  const double cc = numbers("rm3100_cycle_count", 1)[0];
-  if (cc < 1.0 || cc > 65535.0 || cc != std::floor(cc)) {
-    errors += "rm3100_cycle_count: must be a whole number from 1 to 65535\n";
-  } else {
-    rec.rm3100_cycle_count = static_cast<std::uint16_t>(cc);
+  if (const std::string* map = find("axis_map")) {  // absent: the sensor frame is the body frame
+    std::string why;
+    if (const auto P = calib::parseAxisMap(*map, &why)) {
+      rec.calibration.axis_map_body_sensor = *P;
+    } else {
+      errors += "axis_map: " + why + "\n";
+    }
+  }
+  if (find("alignment_body")) {
+    const auto a = numbers("alignment_body", 9);
+    for (int k = 0; k < 9; ++k) {
+      rec.calibration.alignment_body(k / 3, k % 3) = a[static_cast<std::size_t>(k)];
+    }
+  }
+  if (const std::string* cc = value("rm3100_cycle_count")) {
+    if (!parseCycleCount(*cc, &rec.rm3100_cycle_count)) {
+      errors += "rm3100_cycle_count: must be unknown or a whole number from 1 to 65535\n";
+    }
   }
   // Validated as the JSON reader does, so whatever is read here can be written as JSON again
   // (found by tests/fuzz/fuzz_calibration_file).
@@ -651,6 +870,34 @@ MagCalibrationFileResult readMagCalibrationJsonFile(const QString& path) {
     return r;
   }
   r = magCalibrationFromJson(text);
+  if (!r.ok) {
+    r.error = path.toStdString() + ":\n" + r.error;
+  }
+  return r;
+}
+
+}  // namespace sins::io
+
+namespace sins::io {
+
+MagCalibrationFileResult readMagCalibrationFile(const QString& path) {
+  std::string text;
+  MagCalibrationFileResult r;
+  if (!readTextFile(path, &text, &r.error)) {
+    return r;
+  }
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == '{') {
+    r = magCalibrationFromJson(text);
+  } else if (text.find("[mag_calibration]") != std::string::npos) {
+    r = magCalibrationFromIni(text);
+  } else if (text.find("#define SINS_MAG_CAL_") != std::string::npos) {
+    r = magCalibrationFromCHeader(text);
+  } else {
+    r.error =
+        "not a calibration file: neither JSON, an INI [mag_calibration] section, nor a C "
+        "header with SINS_MAG_CAL_ definitions";
+  }
   if (!r.ok) {
     r.error = path.toStdString() + ":\n" + r.error;
   }

@@ -2,15 +2,20 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <random>
 #include <sstream>
 
+#include "core/calib/axis_map.hpp"
 #include "io/calib/mag_calibration_file.hpp"
 #include "sins/version.hpp"
 
@@ -185,49 +190,153 @@ TEST(CalibFile, IniRoundTripsExactly) {
 TEST(CalibFile, CHeaderRoundTripsExactly) {
   const MagCalibrationRecord rec = sampleRecord();
   const std::string h = magCalibrationToCHeader(rec);
-  EXPECT_NE(h.find("static const float mag_hard_iron[3] = {"), std::string::npos);
-  EXPECT_NE(h.find("static const float mag_soft_iron[3][3] = {"), std::string::npos);
+  EXPECT_NE(h.find("static const float sins_mag_cal_hard_iron_uT[3] = {"), std::string::npos);
+  EXPECT_NE(h.find("static const float sins_mag_cal_soft_iron[3][3] = {"), std::string::npos);
+  EXPECT_NE(h.find("#define SINS_MAG_CAL_COUNTS_PER_UT 75.0f"), std::string::npos);
   const MagCalibrationFileResult back = magCalibrationFromCHeader(h);
   ASSERT_TRUE(back.ok) << back.error;
   expectSameCalibration(rec, back.record);
   const MagCalibrationFileResult bad = magCalibrationFromCHeader("static const float x = 1;");
   ASSERT_FALSE(bad.ok);
-  EXPECT_NE(bad.error.find("mag_hard_iron[3]: missing"), std::string::npos) << bad.error;
+  EXPECT_NE(bad.error.find("sins_mag_cal_hard_iron_uT[3]: missing"), std::string::npos)
+      << bad.error;
 }
 
-TEST(CalibFile, CHeaderCompilesWithTheCCompilerAndHoldsTheFloats) {
-  if (std::system("cc --version > /dev/null 2>&1") != 0) {
+// A record with a board description, so the header's apply function has every step to do.
+MagCalibrationRecord boardRecord() {
+  MagCalibrationRecord rec = sampleRecord();
+  std::string error;
+  rec.calibration.axis_map_body_sensor = *calib::parseAxisMap("+y,-x,+z", &error);
+  rec.calibration.alignment_body =
+      Eigen::AngleAxisd(0.05, Eigen::Vector3d(1, -2, 0.5).normalized()).toRotationMatrix();
+  rec.device = "PNI RM3100";
+  return rec;
+}
+
+// Compiles dir/main.c (with the header beside it) as firmware would; returns the exit status
+// and the compiler's messages in *messages.
+int compileC(const std::string& dir, const std::string& extra_flags, std::string* messages) {
+  const std::string cmd = "cc -std=c99 -Wall -Wextra -Werror -pedantic " + extra_flags + " -o " +
+                          dir + "/prog " + dir + "/main.c > " + dir + "/cc.txt 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(dir + "/cc.txt");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  *messages = ss.str();
+  return status;
+}
+
+bool haveCCompiler() {
+  return std::system("cc --version > /dev/null 2>&1") == 0;
+}
+
+TEST(CalibFile, CHeaderIsDeterministicAndStampsTheTimeOnlyWhenAsked) {
+  MagCalibrationRecord a = boardRecord();
+  MagCalibrationRecord b = a;
+  b.created_utc = "2030-01-01T00:00:00Z";
+  EXPECT_EQ(magCalibrationToCHeader(a), magCalibrationToCHeader(b));
+  EXPECT_EQ(magCalibrationToCHeader(a).find(a.created_utc), std::string::npos);
+  EXPECT_NE(magCalibrationToCHeader(b, true).find("2030-01-01T00:00:00Z"), std::string::npos);
+}
+
+TEST(CalibFile, CHeaderApplyReproducesTheJsonCalibrationInC99) {
+  if (!haveCCompiler()) {
     GTEST_SKIP() << "no C compiler (cc) on PATH";
   }
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());
-  MagCalibrationRecord rec = sampleRecord();
-  rec.calibration.field_uT = 50.0;  // a whole number must still be a valid float literal
+  const MagCalibrationRecord rec = boardRecord();
+  const MagCalibrationFileResult json = magCalibrationFromJson(magCalibrationToJson(rec));
+  ASSERT_TRUE(json.ok) << json.error;
+  const calib::MagCalibration& cal = json.record.calibration;
   const std::string base = dir.path().toStdString();
   std::ofstream(base + "/mag_calibration.h") << magCalibrationToCHeader(rec);
-  std::ofstream(base + "/main.c")
-      << "#include <stdio.h>\n#include \"mag_calibration.h\"\n"
-         "int main(void) {\n  int i, j;\n  printf(\"%.9g\\n\", (double)mag_field_uT);\n"
-         "  for (i = 0; i < 3; ++i) printf(\"%.9g\\n\", (double)mag_hard_iron[i]);\n"
-         "  for (i = 0; i < 3; ++i) for (j = 0; j < 3; ++j)\n"
-         "    printf(\"%.9g\\n\", (double)mag_soft_iron[i][j]);\n"
-         "  return MAG_CAL_RM3100_CYCLE_COUNT == 200 ? 0 : 1;\n}\n";
-  const std::string cmd = "cc -std=c99 -Wall -Wextra -Wpedantic -Werror -o " + base + "/prog " +
-                          base + "/main.c && " + base + "/prog > " + base + "/out.txt";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  // Raw inputs: RM3100 counts at cycle count 200 (75 counts/uT) and the same in uT.
+  const std::vector<std::array<std::int32_t, 3>> counts = {
+      {8250, -3375, 2250}, {-1500, 6000, 750}, {7500, 0, -3750}, {30, -60, 90}};
+  std::ostringstream main;
+  main << "#include <stdio.h>\n#include \"mag_calibration.h\"\n"
+       << "static const int32_t counts[4][3] = {";
+  for (const auto& c : counts) {
+    main << "{" << c[0] << ", " << c[1] << ", " << c[2] << "},";
+  }
+  main << "};\nint main(void) {\n  int i;\n  for (i = 0; i < 4; ++i) {\n"
+       << "    float uT[3];\n    float a[3];\n    float b[3];\n"
+       << "    uT[0] = (float)counts[i][0] / 75.0f;\n    uT[1] = (float)counts[i][1] / 75.0f;\n"
+       << "    uT[2] = (float)counts[i][2] / 75.0f;\n"
+       << "    sins_mag_cal_apply_uT(uT, a);\n    sins_mag_cal_apply_counts(counts[i], b);\n"
+       << "    printf(\"%.9g %.9g %.9g %.9g %.9g %.9g\\n\", (double)a[0], (double)a[1], "
+          "(double)a[2], (double)b[0], (double)b[1], (double)b[2]);\n  }\n"
+       << "  return SINS_MAG_CAL_ACCEPTED == " << (rec.accepted ? 1 : 0) << " ? 0 : 1;\n}\n";
+  std::ofstream(base + "/main.c") << main.str();
+  std::string messages;
+  ASSERT_EQ(compileC(base, "", &messages), 0) << messages;
+  ASSERT_EQ(std::system((base + "/prog > " + base + "/out.txt").c_str()), 0);
   std::ifstream out(base + "/out.txt");
-  std::vector<double> expected = {rec.calibration.field_uT};
-  for (int i = 0; i < 3; ++i) {
-    expected.push_back(rec.calibration.hard_iron_uT(i));
+  for (const auto& c : counts) {
+    const Eigen::Vector3d expected = cal.apply(Eigen::Vector3d(c[0], c[1], c[2]) / 75.0);
+    for (int k = 0; k < 6; ++k) {
+      double got = 0.0;
+      ASSERT_TRUE(out >> got);
+      EXPECT_LT(std::abs(got - expected(k % 3)), 1e-5 * expected.norm())
+          << "component " << k % 3 << (k < 3 ? " (uT in)" : " (counts in)");
+    }
   }
-  for (int i = 0; i < 9; ++i) {
-    expected.push_back(rec.calibration.soft_iron_W(i / 3, i % 3));
+}
+
+TEST(CalibFile, CHeaderOfARejectedCalibrationTripsErrorWhenAcceptedIsRequired) {
+  if (!haveCCompiler()) {
+    GTEST_SKIP() << "no C compiler (cc) on PATH";
   }
-  for (double e : expected) {
-    double got = 0.0;
-    ASSERT_TRUE(out >> got);
-    EXPECT_EQ(static_cast<float>(got), static_cast<float>(e));
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const std::string base = dir.path().toStdString();
+  std::ofstream(base + "/main.c") << "#include \"mag_calibration.h\"\n"
+                                     "int main(void) { return SINS_MAG_CAL_ACCEPTED ? 0 : 1; }\n";
+  MagCalibrationRecord rec = boardRecord();
+  rec.accepted = true;
+  std::ofstream(base + "/mag_calibration.h") << magCalibrationToCHeader(rec);
+  std::string messages;
+  EXPECT_EQ(compileC(base, "-DSINS_MAG_CAL_REQUIRE_ACCEPTED", &messages), 0) << messages;
+  rec.accepted = false;
+  std::ofstream(base + "/mag_calibration.h") << magCalibrationToCHeader(rec);
+  EXPECT_EQ(compileC(base, "", &messages), 0) << messages;  // not asked: it builds
+  EXPECT_NE(compileC(base, "-DSINS_MAG_CAL_REQUIRE_ACCEPTED", &messages), 0);
+  EXPECT_NE(messages.find("rejected this magnetometer calibration"), std::string::npos) << messages;
+}
+
+TEST(CalibFile, EveryFormatNamesDeviceCycleCountVerdictAndBoard) {
+  MagCalibrationRecord rec = boardRecord();
+  rec.accepted = false;
+  rec.rm3100_cycle_count.reset();
+  rec.device = "QMC5883L";
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const std::vector<std::pair<QString, std::string>> files = {
+      {dir.filePath("c.json"), magCalibrationToJson(rec)},
+      {dir.filePath("c.ini"), magCalibrationToIni(rec)},
+      {dir.filePath("c.h"), magCalibrationToCHeader(rec)}};
+  EXPECT_NE(files[0].second.find("\"rm3100_cycle_count\": \"unknown\""), std::string::npos);
+  EXPECT_NE(files[1].second.find("rm3100_cycle_count=unknown"), std::string::npos);
+  EXPECT_NE(files[1].second.find("accepted=0"), std::string::npos);
+  EXPECT_NE(files[2].second.find("#define SINS_MAG_CAL_ACCEPTED 0"), std::string::npos);
+  EXPECT_EQ(files[2].second.find("sins_mag_cal_apply_counts"), std::string::npos);
+  for (const auto& [path, text] : files) {
+    ASSERT_TRUE(writeTextFileAtomically(path, text).empty());
+    const MagCalibrationFileResult back = readMagCalibrationFile(path);
+    ASSERT_TRUE(back.ok) << back.error;
+    EXPECT_FALSE(back.record.accepted) << path.toStdString();
+    EXPECT_FALSE(back.record.rm3100_cycle_count.has_value()) << path.toStdString();
+    EXPECT_EQ(back.record.device, "QMC5883L") << path.toStdString();
+    EXPECT_EQ(back.record.calibration.axis_map_body_sensor, rec.calibration.axis_map_body_sensor);
+    EXPECT_LT((back.record.calibration.alignment_body - rec.calibration.alignment_body).norm(),
+              1e-6)
+        << path.toStdString();
   }
+  ASSERT_TRUE(writeTextFileAtomically(dir.filePath("x.txt"), "hello\n").empty());
+  const MagCalibrationFileResult junk = readMagCalibrationFile(dir.filePath("x.txt"));
+  EXPECT_FALSE(junk.ok);
+  EXPECT_NE(junk.error.find("not a calibration file"), std::string::npos) << junk.error;
 }
 
 }  // namespace

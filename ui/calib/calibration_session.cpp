@@ -493,7 +493,7 @@ void CalibrationSession::exportCalibration(CalibrationExportFormat format, const
     return;
   }
   const io::MagCalibrationRecord record = io::makeMagCalibrationRecord(
-      *result_, static_cast<std::uint16_t>(settings_.rm3100_cycle_count));
+      *result_, static_cast<std::uint16_t>(settings_.rm3100_cycle_count), "PNI RM3100");
   std::string text;
   switch (format) {
     case CalibrationExportFormat::kJson:
