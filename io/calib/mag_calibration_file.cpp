@@ -322,6 +322,8 @@ std::string magCalibrationToJson(const MagCalibrationRecord& rec) {
       {"sample_count", static_cast<double>(m.sample_count)},
       {"inlier_count", static_cast<double>(m.inlier_count)},
       {"outlier_count", static_cast<double>(m.outlier_count)},
+      {"nonfinite_count", static_cast<double>(m.nonfinite_count)},
+      {"far_count", static_cast<double>(m.far_count)},
       {"field_uT", m.field_uT},
       {"fit_error_uT", m.fit_error_uT},
       {"fit_error_percent", m.fit_error_percent},
@@ -499,6 +501,10 @@ MagCalibrationFileResult magCalibrationFromJson(const std::string& json) {
     x.sample_count = m.count("sample_count");
     x.inlier_count = m.count("inlier_count");
     x.outlier_count = m.count("outlier_count");
+    if (!m.raw("nonfinite_count").isUndefined() || version != 1) {  // since version 2
+      x.nonfinite_count = m.count("nonfinite_count");
+      x.far_count = m.count("far_count");
+    }
     x.field_uT = m.number("field_uT");
     x.fit_error_uT = m.number("fit_error_uT");
     x.fit_error_percent = m.number("fit_error_percent");
