@@ -172,8 +172,11 @@ MagAlignmentResult estimateMagAlignment(std::span<const Eigen::Vector3d> mag_sen
                 text("alignment %.2f deg (1-sigma %.2f, %.2f, %.2f deg about body x, y, z), ",
                      r.alignment_angle_deg, r.alignment_sigma_deg.x(), r.alignment_sigma_deg.y(),
                      r.alignment_sigma_deg.z()) +
-                text("dip %.2f +- %.2f deg, residual %.2f deg RMS over %.0f still samples",
-                     r.dip_deg, r.dip_sigma_deg, r.residual_deg, n);
+                text(
+                    "dip %.2f +- %.2f deg, residual %.2f deg RMS (%.2f deg without the "
+                    "alignment) over ",
+                    r.dip_deg, r.dip_sigma_deg, r.residual_deg, r.given_residual_deg) +
+                text("%.0f still samples", n);
   } else {
     r.message = "axis map " + axisMapText(given_axis_map) +
                 text(

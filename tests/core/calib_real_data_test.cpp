@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/calib/axis_map.hpp"
+#include "core/calib/mag_alignment.hpp"
 #include "core/calib/mag_calibration.hpp"
 
 namespace sins::calib {
@@ -116,6 +118,110 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) {
       return std::string("row_") + (info.param.name[0] == '1' ? "x" : "") + info.param.name;
     });
+
+// Columns mx,my,mz (and ax,ay,az when present) of a CSV with a header row, by name.
+struct Capture {
+  std::vector<Eigen::Vector3d> mag_uT;
+  std::vector<Eigen::Vector3d> acc_m_s2;
+};
+
+Capture readColumns(const std::string& path) {
+  Capture c;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) {
+    names.push_back(name);
+  }
+  auto column = [&](const char* name) {
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == name) {
+        return static_cast<int>(i);
+      }
+    }
+    return -1;
+  };
+  const int mx = column("mx");
+  const int ax = column("ax");
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream row(line);
+    for (std::string field; std::getline(row, field, ',');) {
+      v.push_back(std::stod(field));
+    }
+    c.mag_uT.emplace_back(v[mx], v[mx + 1], v[mx + 2]);
+    if (ax >= 0) {
+      c.acc_m_s2.emplace_back(v[ax], v[ax + 1], v[ax + 2]);
+    }
+  }
+  return c;
+}
+
+class CalibRealDataFile : public ::testing::TestWithParam<const char*> {};
+
+// The auto calibration against the direct algebraic fit (the full 10-parameter quadric on every
+// point, no rejection): within 2 % of its |m| spread, the bar for every real file.
+TEST_P(CalibRealDataFile, SpreadWithinTwoPercentOfTheDirectAlgebraicFit) {
+  const std::string path = std::string(SINS_SHARED_DATA_DIR) + "/" + GetParam();
+  if (!std::ifstream(path)) {
+    GTEST_SKIP() << "not found: " << path;
+  }
+  const Capture c = readColumns(path);
+  MagCalibrationParams direct;
+  direct.model = MagModel::kFull;
+  direct.outlier_iterations = 0;
+  const MagCalibrationResult d = calibrateMagnetometer(c.mag_uT, direct);
+  const MagCalibrationResult r = calibrateMagnetometer(c.mag_uT);
+  ASSERT_TRUE(d.ok && r.ok) << d.error << r.error;
+  const double relative =
+      (r.metrics.variance_percent - d.metrics.variance_percent) / d.metrics.variance_percent;
+  std::printf(
+      "[ metrics  ] %s: %zu points, model %s, spread %.3f %% (direct fit %.3f %%, %+.2f %% "
+      "relative), field %.2f uT, gaps %.0f %%, wobble %.2f %%, %zu rejected, accepted %d\n",
+      GetParam(), r.metrics.sample_count, magModelName(r.calibration.model),
+      r.metrics.variance_percent, d.metrics.variance_percent, 100.0 * relative,
+      r.calibration.field_uT, r.metrics.gaps_percent, r.metrics.wobble_percent,
+      r.metrics.outlier_count, r.acceptance.accepted ? 1 : 0);
+  for (const auto& f : r.acceptance.failed_checks) {
+    std::printf("[ metrics  ]   failed: %s\n", f.c_str());
+  }
+  EXPECT_LT(std::abs(relative), 0.02);
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, CalibRealDataFile,
+                         ::testing::Values("hmc5883l_full_sphere.csv", "qmc5883l_sphere.csv",
+                                           "acc_mag_rotation.csv"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           return name.substr(0, name.find('.'));
+                         });
+
+// The real board with an accelerometer beside the magnetometer: the gravity-field angle must be
+// constant once the alignment is applied.
+TEST(CalibRealData, AccMagRotationAlignment) {
+  const std::string path = std::string(SINS_SHARED_DATA_DIR) + "/acc_mag_rotation.csv";
+  if (!std::ifstream(path)) {
+    GTEST_SKIP() << "not found: " << path;
+  }
+  const Capture c = readColumns(path);
+  ASSERT_EQ(c.mag_uT.size(), c.acc_m_s2.size());
+  const MagCalibrationResult cal = calibrateMagnetometer(c.mag_uT, {}, c.acc_m_s2);
+  ASSERT_TRUE(cal.ok) << cal.error;
+  std::vector<Eigen::Vector3d> m_sensor;
+  for (const auto& m : c.mag_uT) {
+    m_sensor.push_back(cal.calibration.applyInSensorFrame(m));
+  }
+  const MagAlignmentResult a =
+      estimateMagAlignment(m_sensor, c.acc_m_s2, Eigen::Matrix3d::Identity());
+  ASSERT_TRUE(a.ok) << a.error;
+  std::printf("[ metrics  ] acc_mag_rotation: dip without alignment %.2f +- %.2f deg; %s\n",
+              cal.metrics.dip_angle_mean_deg, cal.metrics.dip_angle_std_deg, a.message.c_str());
+  // The measured rotation makes the angle steadier than the identity does.
+  EXPECT_LE(a.residual_deg, a.given_residual_deg);
+  EXPECT_LT(a.residual_deg, 3.0);
+}
 
 }  // namespace
 }  // namespace sins::calib
