@@ -169,7 +169,7 @@ MagAlignmentResult estimateMagAlignment(std::span<const Eigen::Vector3d> mag_sen
                                                       params.wrong_map_floor_deg);
   if (r.given_map_fits) {
     r.message = "axis map " + axisMapText(given_axis_map) + " fits; " +
-                text("alignment %.2f deg (1-sigma %.2f, %.2f, %.2f deg about body x, y, z), ",
+                text("alignment %.2f deg (1-sigma %.3f, %.3f, %.3f deg about body x, y, z), ",
                      r.alignment_angle_deg, r.alignment_sigma_deg.x(), r.alignment_sigma_deg.y(),
                      r.alignment_sigma_deg.z()) +
                 text(

@@ -13,6 +13,7 @@
 #include "core/calib/mag_alignment.hpp"
 #include "core/calib/mag_calibration.hpp"
 #include "core/calib_cloud.hpp"
+#include "core/sim/simulator.hpp"
 #include "core/types/samples.hpp"
 
 namespace sins::calib {
@@ -120,6 +121,42 @@ TEST(CalibAlignment, SimulatedBoardRotationIsRecoveredAndTheSwappedAxisDetected)
   EXPECT_TRUE(right.given_map_fits) << right.message;
   EXPECT_NEAR(right.alignment_angle_deg, Eigen::AngleAxisd(board.alignment).angle() * kRadToDeg,
               0.2);
+}
+
+// The project's simulator: every ADIS16470 / RM3100 error, a tumble with stops, and a mounting
+// misalignment of the magnetometer (2, -1.5, 3 deg rotation vector, body -> mag axes).
+TEST(CalibAlignment, SimulatedTumbleMisalignmentIsRecovered) {
+  sim::DeviceConfig device;
+  device.mag.misalignment_deg = Eigen::Vector3d(2.0, -1.5, 3.0);
+  sim::ScenarioConfig scenario = sim::scenarioDefaults("calibration-tumble");
+  scenario.poses = 100;
+  scenario.tumble_stop_s = 0.5;
+  scenario.duration_s = 150.0;
+  const sim::Recording rec = sim::simulate(scenario, device, 11);
+  ASSERT_TRUE(rec.ok) << rec.error;
+  std::vector<Eigen::Vector3d> mag, acc;
+  std::size_t k = 0;
+  for (const MagSample& m : rec.mag) {
+    while (k + 1 < rec.imu.size() && rec.imu[k + 1].t_s <= m.t_s) {
+      ++k;
+    }
+    mag.push_back(m.mag_sensor_uT);
+    acc.push_back(rec.imu[k].acc_body_m_s2);
+  }
+  const MagCalibrationResult cal = calibrateMagnetometer(mag, {}, acc);
+  ASSERT_TRUE(cal.ok && cal.acceptance.accepted) << cal.error;
+  std::vector<Eigen::Vector3d> m_sensor;
+  for (const auto& m : mag) {
+    m_sensor.push_back(cal.calibration.applyInSensorFrame(m));
+  }
+  const MagAlignmentResult r = estimateMagAlignment(m_sensor, acc, Eigen::Matrix3d::Identity());
+  ASSERT_TRUE(r.ok) << r.error;
+  const Eigen::Matrix3d truth = rec.errors.mag.R_mag_body.transpose();  // body <- sensor
+  std::printf("[ metrics  ] sim tumble: %s; error %.3f deg\n", r.message.c_str(),
+              angleDeg(r.alignment_body, truth));
+  EXPECT_TRUE(r.given_map_fits);
+  EXPECT_EQ(r.axis_map_body_sensor, Eigen::Matrix3d::Identity());
+  EXPECT_LT(angleDeg(r.alignment_body, truth), 0.2);
 }
 
 TEST(CalibAlignment, TooFewStillSamplesIsAnError) {
