@@ -29,6 +29,11 @@ sins_add_gtest_suite(sins_wire_tests unit wire sins_wire)
 if(SINS_WITH_QT)
   sins_add_gtest_suite(sins_io_tests unit io sins_io)
   sins_add_gtest_suite(sins_headless_tests unit headless sins_headless)
+  # The upload test talks to the simulator over a pseudo-terminal.
+  if(TARGET sins_headless_tests)
+    add_dependencies(sins_headless_tests sins-sim)
+    target_compile_definitions(sins_headless_tests PRIVATE SINS_SIM_EXE="$<TARGET_FILE:sins-sim>")
+  endif()
   sins_add_gtest_suite(sins_integration_tests integration integration sins_headless)
   # The integration tests drive the real executables.
   if(TARGET sins_integration_tests)

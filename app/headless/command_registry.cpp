@@ -8,6 +8,7 @@
 #include "app/headless/fuse_command.hpp"
 #include "app/headless/headless.hpp"
 #include "app/headless/monitor_command.hpp"
+#include "app/headless/upload_command.hpp"
 #include "sins/version.hpp"
 
 namespace sins::headless {
@@ -32,6 +33,9 @@ const std::vector<Command>& commands() {
       {QStringLiteral("fuse"), QStringLiteral("AHRS + dead reckoning over a recording"), runFuse},
       {QStringLiteral("monitor"),
        QStringLiteral("live statistics and attitude from a serial port; records"), runMonitor},
+      {QStringLiteral("upload"),
+       QStringLiteral("send a calibration file to the device (read back), or MotionCal's packet"),
+       runUpload},
       {QStringLiteral("characterize"),
        QStringLiteral("IMU noise, Allan deviation and tuning from a static capture"),
        runCharacterize},

@@ -91,6 +91,10 @@ class PtySinkImpl final : public PtySink {
   std::string error() const override { return error_; }
   std::string slavePath() const override { return path_; }
   std::uint64_t droppedBytes() const override { return dropped_; }
+  std::size_t readFromClient(std::uint8_t* buf, std::size_t cap) override {
+    const ssize_t n = ::read(master_, buf, cap);  // the master is non-blocking
+    return n > 0 ? static_cast<std::size_t>(n) : 0;
+  }
 
  private:
   int master_;

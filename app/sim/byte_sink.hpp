@@ -41,6 +41,8 @@ class PtySink : public ByteSink {
  public:
   virtual std::string slavePath() const = 0;
   virtual std::uint64_t droppedBytes() const = 0;
+  /// Bytes the client sent (commands), without waiting: 0 when there are none.
+  virtual std::size_t readFromClient(std::uint8_t* buf, std::size_t cap) = 0;
 };
 
 }  // namespace sins::simapp

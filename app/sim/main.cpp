@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/sim/byte_sink.hpp"
+#include "app/sim/command_responder.hpp"
 #include "app/sim/options.hpp"
 #include "app/sim/output_writer.hpp"
 #include "core/sim/simulator.hpp"
@@ -104,13 +105,28 @@ int main(int argc, char** argv) {
     if (!w->begin(simulator))
       return fail(w->error());
 
+  simapp::CommandResponder responder;
+  // After a flush, so replies go between whole data frames.
+  auto answerCommands = [&]() {
+    if (!pty)
+      return true;
+    std::uint8_t buf[512];
+    for (std::size_t n; (n = pty->readFromClient(buf, sizeof buf)) > 0;) {
+      const std::string reply = responder.onBytes(buf, n);
+      if (!reply.empty() && !pty->write(reply.data(), reply.size())) {
+        error = pty->error();
+        return false;
+      }
+    }
+    return true;
+  };
   auto flushAll = [&]() {
     for (auto& w : writers)
       if (!w->flush()) {
         error = w->error();
         return false;
       }
-    return true;
+    return answerCommands();
   };
 
   // Real-time pacing: every 5 ms of simulated time, push what is buffered and wait for the wall
