@@ -17,15 +17,6 @@ namespace {
 
 const QString kCommand = QStringLiteral("upload");
 
-sins_wire_calibration_t wireCalibration(const calib::MagCalibration& c) {
-  sins_wire_calibration_t w{};
-  for (int i = 0; i < 3; ++i)
-    w.hard_iron_uT[i] = static_cast<float>(c.hard_iron_uT(i));
-  for (int k = 0; k < 9; ++k)
-    w.soft_iron[k] = static_cast<float>(c.soft_iron_W(k / 3, k % 3));
-  return w;
-}
-
 }  // namespace
 
 int runUpload(const QStringList& args) {
@@ -88,7 +79,7 @@ int runUpload(const QStringList& args) {
       if (!done)
         error = QStringLiteral("cannot write to the port");
       QTimer::singleShot(100, [] { QCoreApplication::quit(); });  // let the bytes drain
-    } else if (!uploader.upload(wireCalibration(cal))) {
+    } else if (!uploader.upload(io::toWireCalibration(cal))) {
       error = QStringLiteral("cannot send to the port");
       QCoreApplication::quit();
     }

@@ -31,6 +31,16 @@ bool sameBits(float a, float b) {
 
 }  // namespace
 
+sins_wire_calibration_t toWireCalibration(const calib::MagCalibration& calibration) {
+  sins_wire_calibration_t w{};
+  for (int k = 0; k < 3; ++k)
+    w.hard_iron_uT[k] = static_cast<float>(calibration.hard_iron_uT[k]);
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k)
+      w.soft_iron[3 * r + k] = static_cast<float>(calibration.soft_iron_W(r, k));
+  return w;
+}
+
 QString compareCalibrations(const sins_wire_calibration_t& sent,
                             const sins_wire_calibration_t& read) {
   for (int i = 0; i < 3; ++i) {

@@ -5,6 +5,7 @@
 #include <QObject>
 #include <QPointer>
 
+#include "core/calib/mag_calibration.hpp"
 #include "io/source/data_source.hpp"
 #include "io/wire/sins_wire.h"
 
@@ -57,6 +58,10 @@ class CalibrationUploader : public QObject {
   sins_wire_calibration_t wanted_{};
   CalibrationUploadResult result_;
 };
+
+/// The calibration as the wire's UPLOAD_CALIBRATION payload: W and b in the sensor's axes
+/// (floats, W row-major); the board description stays on the host.
+sins_wire_calibration_t toWireCalibration(const calib::MagCalibration& calibration);
 
 /// "" when equal bit for bit, else the first differing field ("soft_iron[4]: sent 1.01, read 1").
 QString compareCalibrations(const sins_wire_calibration_t& sent,

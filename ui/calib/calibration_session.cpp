@@ -551,16 +551,6 @@ void CalibrationSession::requestApply() {
   emit exportResult(true, tr("Applied to the live fusion."));
 }
 
-sins_wire_calibration_t toWireCalibration(const calib::MagCalibration& calibration) {
-  sins_wire_calibration_t w{};
-  for (int k = 0; k < 3; ++k)
-    w.hard_iron_uT[k] = float(calibration.hard_iron_uT[k]);
-  for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < 3; ++k)
-      w.soft_iron[3 * r + k] = float(calibration.soft_iron_W(r, k));
-  return w;
-}
-
 int feedSamples(CalibrationSession& session, const std::vector<ImuSample>& imu,
                 const std::vector<MagSample>& mag, double t_begin_s, double t_end_s,
                 double batch_s) {

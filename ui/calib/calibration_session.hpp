@@ -136,8 +136,7 @@ class CalibrationSession : public QObject {
   bool final_ = false;
 };
 
-/// The calibration as the wire's UPLOAD_CALIBRATION payload (floats, W row-major).
-sins_wire_calibration_t toWireCalibration(const calib::MagCalibration& calibration);
+using io::toWireCalibration;
 
 /// Pushes the samples of a recorded or simulated stream with t_begin_s <= t < t_end_s through
 /// `session` in batches of `batch_s` of sample time, as fast as possible (for tests and for use
