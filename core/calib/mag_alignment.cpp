@@ -173,7 +173,7 @@ MagAlignmentResult estimateMagAlignment(std::span<const Eigen::Vector3d> mag_sen
                      r.alignment_angle_deg, r.alignment_sigma_deg.x(), r.alignment_sigma_deg.y(),
                      r.alignment_sigma_deg.z()) +
                 text(
-                    "dip %.2f +- %.2f deg, residual %.2f deg RMS (%.2f deg without the "
+                    "dip %.2f +- %.3f deg, residual %.2f deg RMS (%.2f deg without the "
                     "alignment) over ",
                     r.dip_deg, r.dip_sigma_deg, r.residual_deg, r.given_residual_deg) +
                 text("%.0f still samples", n);
