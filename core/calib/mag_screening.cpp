@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <unordered_set>
 
 namespace sins::calib {
 namespace {
@@ -16,6 +18,56 @@ double median(std::vector<double> v) {
   return *mid;
 }
 
+Eigen::Vector3d medianCentre(const std::vector<Eigen::Vector3d>& points) {
+  std::vector<double> axis[3];
+  for (int a = 0; a < 3; ++a) {
+    axis[a].reserve(points.size());
+  }
+  for (const auto& p : points) {
+    for (int a = 0; a < 3; ++a) {
+      axis[a].push_back(p(a));
+    }
+  }
+  return {median(std::move(axis[0])), median(std::move(axis[1])), median(std::move(axis[2]))};
+}
+
+/// Median distance from `centre`; when more than half the points sit exactly on it (a sensor
+/// that repeated one value), the median of the other distances, so the scale stays a radius.
+double medianDistance(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& centre) {
+  std::vector<double> d;
+  d.reserve(points.size());
+  for (const auto& p : points) {
+    d.push_back((p - centre).stableNorm());
+  }
+  const double m = median(d);
+  if (m > 0.0) {
+    return m;
+  }
+  std::erase(d, 0.0);
+  return median(std::move(d));
+}
+
+/// The first point of each occupied cube of side `cell` (cells counted from `origin`; points
+/// beyond 2^20 cells share the outermost ones, which is all a far point needs).
+std::vector<Eigen::Vector3d> onePerCell(const std::vector<Eigen::Vector3d>& points,
+                                        const Eigen::Vector3d& origin, double cell) {
+  constexpr double kMaxIndex = 1 << 20;
+  std::unordered_set<std::uint64_t> seen;
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& p : points) {
+    std::uint64_t key = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double k =
+          std::clamp(std::floor((p(a) - origin(a)) / cell), -kMaxIndex, kMaxIndex - 1.0);
+      key = (key << 21) | static_cast<std::uint64_t>(static_cast<std::int64_t>(k + kMaxIndex));
+    }
+    if (seen.insert(key).second) {
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
 std::string samples(std::size_t n) {
   return std::to_string(n) + (n == 1 ? " sample" : " samples");
 }
@@ -25,7 +77,8 @@ std::string samples(std::size_t n) {
 MagScreening screenMagPoints(std::span<const Eigen::Vector3d> points, double far_factor) {
   MagScreening s;
   s.keep.assign(points.size(), 1);
-  std::vector<double> axis[3];
+  std::vector<Eigen::Vector3d> finite;
+  finite.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!points[i].allFinite()) {
       s.keep[i] = 0;
@@ -34,28 +87,26 @@ MagScreening screenMagPoints(std::span<const Eigen::Vector3d> points, double far
       }
       continue;
     }
-    for (int a = 0; a < 3; ++a) {
-      axis[a].push_back(points[i](a));
-    }
+    finite.push_back(points[i]);
   }
-  if (axis[0].empty()) {
+  if (finite.empty()) {
     return s;
   }
-  s.centre_uT = Eigen::Vector3d(median(axis[0]), median(axis[1]), median(axis[2]));
-  // Distances as max-scaled norms: |1e300 - c| must not overflow to inf and escape the test.
-  std::vector<double> distance(points.size(), 0.0);
-  std::vector<double> finite_distances;
-  finite_distances.reserve(axis[0].size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (s.keep[i]) {
-      distance[i] = (points[i] - s.centre_uT).stableNorm();
-      finite_distances.push_back(distance[i]);
-    }
-  }
-  s.median_distance_uT = median(std::move(finite_distances));
+  // First look: centre and radius of all finite points. A board that lay still for most of the
+  // recording puts most points in one spot, so this radius can be the noise of that spot.
+  const Eigen::Vector3d centre0 = medianCentre(finite);
+  const double radius0 = medianDistance(finite, centre0);
+  // Second look: one point per occupied cell of a grid half that radius wide, so that each
+  // position counts once however long the board stayed there.
+  const std::vector<Eigen::Vector3d> distinct =
+      radius0 > 0.0 ? onePerCell(finite, centre0, 0.5 * radius0) : finite;
+  s.centre_uT = medianCentre(distinct);
+  s.median_distance_uT = medianDistance(distinct, s.centre_uT);
+  s.distinct_count = distinct.size();
   s.far_limit_uT = far_factor * s.median_distance_uT;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (s.keep[i] && !(distance[i] <= s.far_limit_uT)) {
+    // Max-scaled norm: |1e300 - c| must not overflow to inf and escape the test.
+    if (s.keep[i] && !((points[i] - s.centre_uT).stableNorm() <= s.far_limit_uT)) {
       s.keep[i] = 0;
       if (s.far_count++ == 0) {
         s.first_far = i;

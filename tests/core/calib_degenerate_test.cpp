@@ -1,8 +1,10 @@
-// Degenerate inputs: each gives a clear error, never a calibration.
+// Degenerate and damaged inputs: a clear error, or the calibration of the usable points with the
+// others named.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "core/calib/mag_calibration.hpp"
 #include "core/calib_cloud.hpp"
@@ -49,6 +51,27 @@ TEST(CalibDegenerate, NaNAndInfinityAreRejectedByName) {
   EXPECT_NE(r.screening.find("2 samples not finite (NaN or infinite; the first is sample 3)"),
             std::string::npos)
       << r.screening;
+}
+
+// A board that lay still for most of the recording: 3,000 samples at one spot (0.1 uT noise),
+// then 600 turning through the sphere. Nothing is far outside the field; the result is the fit
+// of the turning part with the resting samples added, not an error about 600 "far" samples.
+TEST(CalibDegenerate, LongRestDoesNotMakeTheRestOfTheSphereFar) {
+  const test::CloudTruth truth = test::harshTruth();
+  const auto sphere = test::sphereCloud(truth, 600, 0.005, 6);
+  std::vector<Eigen::Vector3d> pts;
+  std::mt19937 rng(6);
+  std::normal_distribution<double> noise(0.0, 0.1);
+  for (int i = 0; i < 3000; ++i) {
+    pts.push_back(sphere[0] + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+  }
+  pts.insert(pts.end(), sphere.begin(), sphere.end());
+  const MagCalibrationResult r = calibrateMagnetometer(pts);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.metrics.far_count, 0u) << r.screening;
+  EXPECT_TRUE(r.screening.empty()) << r.screening;
+  EXPECT_EQ(r.calibration.model, MagModel::kFull);
+  EXPECT_LT((r.calibration.hard_iron_uT - truth.b_uT).norm(), 0.5);
 }
 
 TEST(CalibDegenerate, MostlyInvalidPointsFailNamingTheCause) {
