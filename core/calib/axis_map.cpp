@@ -1,5 +1,6 @@
 #include "core/calib/axis_map.hpp"
 
+#include <Eigen/LU>
 #include <cctype>
 #include <cmath>
 
@@ -29,6 +30,13 @@ std::optional<Eigen::Matrix3d> parseAxisMap(const std::string& text, std::string
     *error = "axis map '" + text +
              "' must name each sensor axis once with a sign, one per body axis, e.g. "
              "\"+y,-x,+z\" (body x = sensor +y, body y = sensor -x, body z = sensor +z)";
+    return std::nullopt;
+  }
+  // Both chips are right-handed, so a mounting is a rotation; a mirror image is a sign typo.
+  if (P.determinant() < 0.0) {
+    *error = "axis map '" + text +
+             "' is a mirror image (determinant -1), which no mounting of a right-handed "
+             "magnetometer gives: one sign is wrong, e.g. \"+y,-x,+z\" rather than \"+y,-x,-z\"";
     return std::nullopt;
   }
   return P;

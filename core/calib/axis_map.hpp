@@ -10,7 +10,8 @@
 
 namespace sins::calib {
 
-/// P from its text form; nullopt (and the reason in *error) for anything else.
+/// P from its text form; nullopt (and the reason in *error) for anything else, including a
+/// mirror image (det P = -1: no mounting of a right-handed chip).
 std::optional<Eigen::Matrix3d> parseAxisMap(const std::string& text, std::string* error);
 
 /// "+x,+y,+z" for the identity; P must be a signed permutation.

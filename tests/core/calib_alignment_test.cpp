@@ -91,6 +91,11 @@ TEST(CalibAlignment, AxisMapTextRoundTripsAndRejectsNonsense) {
     EXPECT_FALSE(parseAxisMap(bad, &error).has_value()) << bad;
     EXPECT_NE(error.find("e.g. \"+y,-x,+z\""), std::string::npos);
   }
+  for (const char* mirror : {"+y,-x,-z", "-x,+y,+z", "+y,+x,+z"}) {
+    EXPECT_FALSE(parseAxisMap(mirror, &error).has_value()) << mirror;
+    EXPECT_NE(error.find("mirror image"), std::string::npos) << error;
+  }
+  EXPECT_TRUE(parseAxisMap("+y,+x,-z", &error).has_value()) << error;  // turned over
 }
 
 TEST(CalibAlignment, SimulatedBoardRotationIsRecoveredAndTheSwappedAxisDetected) {
