@@ -11,7 +11,7 @@
 #include "app/headless/headless.hpp"
 #include "app/headless/sensor_input.hpp"
 #include "core/calib/axis_map.hpp"
-#include "core/calib/mag_alignment.hpp"
+#include "core/calib/mag_board.hpp"
 #include "core/calib/mag_calibration.hpp"
 
 namespace sins::headless {
@@ -26,38 +26,6 @@ struct Points {
   std::vector<Eigen::Vector3d> acc_m_s2;
   bool acc_for_all = true;
 };
-
-/// Measures the magnetometer-to-IMU alignment when every point has an accelerometer sample: a
-/// fitting axis map gets the measured rotation, a wrong one fails the acceptance by name.
-void addAlignment(const Points& points, calib::MagCalibrationResult* r,
-                  io::MagCalibrationRecord* record, std::string* note) {
-  if (!points.acc_for_all || points.acc_m_s2.empty())
-    return;
-  std::vector<Eigen::Vector3d> m_sensor;
-  m_sensor.reserve(points.mag_uT.size());
-  for (const auto& m : points.mag_uT)
-    m_sensor.push_back(r->calibration.applyInSensorFrame(m));
-  const calib::MagAlignmentResult a =
-      calib::estimateMagAlignment(m_sensor, points.acc_m_s2, r->calibration.axis_map_body_sensor);
-  if (!a.ok) {
-    *note = "alignment not measured: " + a.error;
-    return;
-  }
-  *note = "alignment: " + a.message;
-  if (!a.given_map_fits) {
-    r->acceptance.failed_checks.push_back("axis map: " + a.message);
-    r->acceptance.accepted = false;
-    record->accepted = false;
-    record->failed_checks = r->acceptance.failed_checks;
-    return;
-  }
-  if (a.axis_map_body_sensor == r->calibration.axis_map_body_sensor) {
-    r->calibration.alignment_body = a.alignment_body;
-    record->calibration.alignment_body = a.alignment_body;
-    record->alignment_residual_deg = a.residual_deg;
-    record->alignment_sigma_deg = a.alignment_sigma_deg;
-  }
-}
 
 }  // namespace
 
@@ -173,11 +141,9 @@ int runCalibrate(const QStringList& args) {
   calib::MagCalibrationResult r = calib::calibrateMagnetometer(points.mag_uT, params, acc);
   if (!r.ok)
     return fail(kCommand, "fit failed: " + r.error);
-  r.calibration.axis_map_body_sensor = *map;
-  io::MagCalibrationRecord record =
+  const calib::MagBoardCheck board = calib::describeBoard(points.mag_uT, acc, *map, &r);
+  const io::MagCalibrationRecord record =
       io::makeMagCalibrationRecord(r, cc, parser.value(device).toStdString());
-  std::string alignment_note;
-  addAlignment(points, &r, &record, &alignment_note);
 
   const CalibrationOutputs outputs{parser.value(out), parser.value(c_header), parser.value(ini),
                                    parser.value(motioncal), parser.isSet(header_time)};
@@ -190,9 +156,11 @@ int runCalibrate(const QStringList& args) {
        << in.mag_samples << " magnetometer samples";
   if (in.bad_rows > 0)
     cout << ", " << in.bad_rows << " bad rows skipped";
+  if (in.bad_rows > 0 && !in.warnings.empty())
+    cout << "; the first: " << QString::fromStdString(in.warnings.front());
   cout << ")\n";
-  if (!alignment_note.empty())
-    cout << QString::fromStdString(alignment_note) << "\n";
+  if (!board.note.empty())
+    cout << QString::fromStdString(board.note) << "\n";
   cout << QString::fromStdString(calibrationReport(r));
   cout << "written: " << outputs.json;
   if (!outputs.c_header.isEmpty())

@@ -160,10 +160,19 @@ MagAlignmentResult estimateMagAlignment(std::span<const Eigen::Vector3d> mag_sen
         r.residual_deg);
     return r;
   }
-  r.ok = true;
   r.axis_map_body_sensor = *nearest;
   r.alignment_body = R * nearest->transpose();
   r.alignment_angle_deg = Eigen::AngleAxisd(r.alignment_body).angle() * kRadToDeg;
+  if (r.alignment_angle_deg > params.max_alignment_deg) {
+    r.error = text(
+        "the rotation left after the nearest axis map (%.1f deg) is more than the %.0f deg two "
+        "chips on one board are apart, and the residual drops only from %.2f to %.2f deg RMS: "
+        "the still poses do not determine it (calibrate first, then hold the board still in "
+        "more orientations)",
+        r.alignment_angle_deg, params.max_alignment_deg, r.given_residual_deg, r.residual_deg);
+    return r;
+  }
+  r.ok = true;
   r.given_map_fits = *nearest == given_axis_map ||
                      r.given_residual_deg <= std::max(params.wrong_map_ratio * r.residual_deg,
                                                       params.wrong_map_floor_deg);

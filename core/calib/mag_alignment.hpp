@@ -29,6 +29,9 @@ struct MagAlignmentParams {
   double wrong_map_ratio = 3.0;
   /// ... and this floor, deg (a perfect simulation has almost no residual).
   double wrong_map_floor_deg = 1.0;
+  /// Two chips on one board are a few degrees apart once the axis map is applied; a larger
+  /// remainder means the still poses (or the calibration) do not determine the rotation.
+  double max_alignment_deg = 10.0;
 };
 
 struct MagAlignmentResult {

@@ -111,6 +111,9 @@ struct MagCalibrationMetrics {
   double dip_angle_mean_deg = kNotAvailable;                     ///< with accelerometer data only
   double dip_angle_std_deg = kNotAvailable;  ///< spread of the dip angle, with accel only
   CellCounts cell_counts{};                  ///< inliers per cell (calibrated directions)
+  /// The measurement behind calibration.alignment_body (mag_board.hpp); NaN: not measured.
+  double alignment_residual_deg = kNotAvailable;  ///< RMS gravity-field angle residual
+  Eigen::Vector3d alignment_sigma_deg = Eigen::Vector3d::Constant(kNotAvailable);  ///< about x y z
 };
 
 /// Verdict of the acceptance rule; failed_checks says what failed and why, in plain words.

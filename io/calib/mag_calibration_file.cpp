@@ -360,9 +360,9 @@ std::string magCalibrationToJson(const MagCalibrationRecord& rec) {
            {"model", "m_body = alignment_body * axis_map * m_cal"},
            {"axis_map", QString::fromStdString(calib::axisMapText(cal.axis_map_body_sensor))},
            {"alignment_body", jsonMatrix(cal.alignment_body)},
-           {"alignment_residual_deg", jsonNumber(rec.alignment_residual_deg)},
-           {"alignment_sigma_deg", rec.alignment_sigma_deg.allFinite()
-                                       ? QJsonValue(jsonVector(rec.alignment_sigma_deg))
+           {"alignment_residual_deg", jsonNumber(rec.metrics.alignment_residual_deg)},
+           {"alignment_sigma_deg", rec.metrics.alignment_sigma_deg.allFinite()
+                                       ? QJsonValue(jsonVector(rec.metrics.alignment_sigma_deg))
                                        : QJsonValue()}}},
       {"hard_iron_uT", jsonVector(cal.hard_iron_uT)},
       {"soft_iron_W", W},
@@ -463,9 +463,9 @@ MagCalibrationFileResult magCalibrationFromJson(const std::string& json) {
     for (int k = 0; k < 9; ++k) {
       rec.calibration.alignment_body(k / 3, k % 3) = a[static_cast<std::size_t>(k)];
     }
-    rec.alignment_residual_deg = board.number("alignment_residual_deg", true);
+    rec.metrics.alignment_residual_deg = board.number("alignment_residual_deg", true);
     if (!board.raw("alignment_sigma_deg").isNull()) {
-      rec.alignment_sigma_deg = board.vector3("alignment_sigma_deg");
+      rec.metrics.alignment_sigma_deg = board.vector3("alignment_sigma_deg");
     }
   }
   rec.calibration.hard_iron_uT = root.vector3("hard_iron_uT");

@@ -30,9 +30,6 @@ struct MagCalibrationRecord {
   std::optional<std::uint16_t> rm3100_cycle_count;
   std::string created_utc;  ///< ISO 8601, e.g. 2026-12-13T03:55:00Z
   std::string app_version;  ///< sins::kVersion of the writer
-  /// The alignment measurement behind calibration.alignment_body (NaN: not measured).
-  double alignment_residual_deg = calib::kNotAvailable;
-  Eigen::Vector3d alignment_sigma_deg = Eigen::Vector3d::Constant(calib::kNotAvailable);
 };
 
 /// A record from a fit result, stamped with the current UTC time and this app's version.

@@ -8,6 +8,8 @@
 #include <QTemporaryDir>
 
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "io/calib/mag_calibration_file.hpp"
 #include "tests/integration/headless_test_support.hpp"
@@ -103,6 +105,42 @@ TEST(HeadlessFiles, CalibrateRealHmc5883lFullSphere) {
   EXPECT_GT(read.record.calibration.field_uT, 22.0);
   EXPECT_LT(read.record.calibration.field_uT, 67.0);
   EXPECT_EQ(read.record.metrics.sample_count, 8190u);
+}
+
+// The bad rows in the real HMC5883L file, through the executable: accepted, and the
+// output names what was left out (the fit's screening, or the CSV reader's line for a NaN row).
+TEST(HeadlessFiles, CalibrateNamesTheBadRowsOfTheHmc5883lFile) {
+  const QString input = sharedFile("hmc5883l_full_sphere.csv");
+  if (!QFile::exists(input))
+    GTEST_SKIP() << input.toStdString() << " not present";
+  QFile clean(input);
+  ASSERT_TRUE(clean.open(QIODevice::ReadOnly));
+  const QList<QByteArray> lines = clean.readAll().split('\n');
+  QTemporaryDir dir;
+  const std::vector<std::pair<QByteArray, QString>> variants = {
+      {"53.4,1000,0,0", "screened out: 1 sample far outside the field"},
+      {"53.4,1e30,1e30,1e30", "screened out: 1 sample far outside the field"},
+      {"53.4,1e300,1e300,1e300", "screened out: 1 sample far outside the field"},
+      {"53.4,nan,nan,nan", "1 bad rows skipped; the first: line "}};
+  for (const auto& [row, words] : variants) {
+    const QString path = dir.filePath("variant.csv");
+    QFile out(path);
+    ASSERT_TRUE(out.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    bool inserted = false;
+    for (qsizetype i = 0; i < lines.size(); ++i) {
+      if (i > 0 && !inserted && !lines[i].isEmpty() && lines[i].split(',')[0].toDouble() > 53.4) {
+        out.write(row + '\n');
+        inserted = true;
+      }
+      if (!lines[i].isEmpty())
+        out.write(lines[i] + '\n');
+    }
+    out.close();
+    const RunResult r = runStudio({"calibrate", "--input", path, "--out", dir.filePath("c.json")});
+    EXPECT_EQ(r.exit_code, 0) << row.toStdString() << "\n" << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(words)) << row.toStdString() << "\n" << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains("verdict: ACCEPTED")) << r.out.toStdString();
+  }
 }
 
 TEST(HeadlessFiles, FuseRealFusionSensorData) {
