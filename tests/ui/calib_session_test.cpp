@@ -177,7 +177,8 @@ class CalibSessionTest : public QObject {
     QVERIFY(wizard.resultsPage()->isComplete());
     QVERIFY(wizard.resultsPage()->summaryText().contains(QStringLiteral("accepted")));
     QTableWidget* table = wizard.resultsPage()->checksTable();
-    QCOMPARE(table->rowCount(), 5);
+    QVERIFY2(session.boardCheck().measured, session.boardCheck().note.c_str());
+    QCOMPARE(table->rowCount(), 6);  // five fit checks and the axis map
     for (int row = 0; row < table->rowCount(); ++row)
       QCOMPARE(table->item(row, 3)->text(), QStringLiteral("PASS"));
     const auto& cal = session.result()->calibration;
@@ -245,6 +246,9 @@ class CalibSessionTest : public QObject {
     QVERIFY(std::abs(a.metrics.gaps_percent - b.metrics.gaps_percent) < 1e-9);
     QVERIFY(std::abs(a.metrics.wobble_percent - b.metrics.wobble_percent) < 1e-9);
     QVERIFY(std::abs(a.metrics.dip_angle_mean_deg - b.metrics.dip_angle_mean_deg) < 1e-9);
+    QVERIFY((a.calibration.alignment_body - b.calibration.alignment_body).cwiseAbs().maxCoeff() <
+            1e-9);
+    QVERIFY(a.calibration.alignment_body != Eigen::Matrix3d::Identity());
   }
 
   void oneAxisSpinIsRejectedAndExportsNothing() {

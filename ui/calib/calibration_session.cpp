@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 
+#include "core/calib/axis_map.hpp"
 #include "core/calib/sphere_cells.hpp"
 #include "core/types/samples.hpp"
 #include "io/calib/mag_calibration_file.hpp"
@@ -210,6 +211,7 @@ void CalibrationSession::startCapture(const CalibrationCaptureSettings& settings
   excluded_count_ = 0;
   disturbance_ = false;
   result_.reset();
+  board_ = calib::MagBoardCheck{};
   final_ = false;
   step_ = Step::kCapture;
 }
@@ -292,11 +294,14 @@ void CalibrationSession::captureSamples(const io::SampleBatch& batch) {
     finishCapture(tr("The capture reached its %1 points.").arg(params_.max_points));
 }
 
-void CalibrationSession::refit() {
+void CalibrationSession::refit(bool final_fit) {
   const std::vector<Eigen::Vector3d> acc = keptAccelerations();
   result_ = calib::calibrateMagnetometer(mag_uT_, engine_, acc);
   if (!result_->ok)
     return;
+  // The board check (alignment from the still poses) belongs to the result, not the live view.
+  board_ = final_fit ? calib::describeBoard(mag_uT_, acc, settings_.axis_map_body_sensor, &*result_)
+                     : calib::MagBoardCheck{};
   coverage_.setCalibration(result_->calibration);
   const auto& m = result_->metrics;
   const auto& c = result_->calibration;
@@ -322,7 +327,7 @@ void CalibrationSession::stopCapture() {
 void CalibrationSession::finishCapture(const QString& why) {
   step_ = Step::kResult;
   if (!mag_uT_.empty())
-    refit();  // on every kept point (the last live fit may be older)
+    refit(true);  // on every kept point (the last live fit may be older)
   final_ = true;
   CoverageState last = coverageState();
   if (result_ && result_->ok && result_->acceptance.accepted) {
@@ -418,6 +423,16 @@ CalibrationResultCard CalibrationSession::resultCard() const {
                          format("%.0f .. %.0f µT", p.min_field_uT, p.max_field_uT),
                          m.field_uT >= p.min_field_uT && m.field_uT <= p.max_field_uT,
                          engineReason(a, "field strength")});
+  if (board_.measured) {
+    const calib::MagAlignmentResult& al = board_.alignment;
+    card.checks.push_back(
+        {"Axis map", calib::axisMapText(r.calibration.axis_map_body_sensor),
+         "constant gravity-field angle", al.given_map_fits,
+         al.given_map_fits
+             ? format("alignment %.2f°, residual %.2f° RMS", al.alignment_angle_deg,
+                      al.residual_deg)
+             : "wired as " + calib::axisMapText(al.axis_map_body_sensor) + ": set that axis map"});
+  }
   card.accepted = a.accepted;
   const std::string model = std::string(calib::magModelName(r.calibration.model));
   if (a.accepted) {

@@ -14,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/calib/mag_board.hpp"
 #include "core/calib/mag_calibration.hpp"
 #include "core/calib/mag_coverage.hpp"
 #include "io/device/calibration_upload.hpp"
@@ -67,6 +68,9 @@ class CalibrationSession : public QObject {
   /// The last fit (live or final); nullopt before any.
   const std::optional<calib::MagCalibrationResult>& result() const { return result_; }
   const calib::MagCalibrationParams& engineParams() const { return engine_; }
+  /// The final fit's board check (axis map and alignment); measured = false before it or
+  /// without accelerometer samples.
+  const calib::MagBoardCheck& boardCheck() const { return board_; }
 
   /// Sensor-frame axes (e.g. "+Z", "-X") around which no capture point lies, most missing
   /// first; empty when the sphere is covered.
@@ -104,7 +108,7 @@ class CalibrationSession : public QObject {
   void captureSamples(const io::SampleBatch& batch);
   void verifySamples(const io::SampleBatch& batch);
   void finishHoldStill();
-  void refit();
+  void refit(bool final_fit = false);
   void finishCapture(const QString& why);
   bool isDisturbed(const Eigen::Vector3d& m_uT) const;
   CoverageState coverageState() const;
@@ -133,6 +137,7 @@ class CalibrationSession : public QObject {
   std::size_t excluded_count_ = 0;
   bool disturbance_ = false;
   std::optional<calib::MagCalibrationResult> result_;
+  calib::MagBoardCheck board_;  ///< of the final fit
   bool final_ = false;
 };
 

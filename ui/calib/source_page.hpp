@@ -6,6 +6,8 @@
 
 class QComboBox;
 class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
 
 namespace sins::ui {
 
@@ -14,11 +16,15 @@ class SourcePage : public QWizardPage {
  public:
   explicit SourcePage(QWidget* parent = nullptr);
   CalibrationCaptureSettings settings() const;
+  /// False while the axis map field does not hold a signed axis permutation.
+  bool isComplete() const override;
 
  private:
   QComboBox* cycle_count_ = nullptr;
   QDoubleSpinBox* expected_field_ = nullptr;
   QDoubleSpinBox* hold_ = nullptr;
+  QLineEdit* axis_map_ = nullptr;
+  QLabel* axis_map_error_ = nullptr;
 };
 
 }  // namespace sins::ui
