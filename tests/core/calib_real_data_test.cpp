@@ -1,9 +1,12 @@
 // Real raw magnetometer (HMC5883L turned through a full sphere, ../shared/data).
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -11,6 +14,7 @@
 
 #include "core/calib/axis_map.hpp"
 #include "core/calib/mag_alignment.hpp"
+#include "core/calib/mag_board.hpp"
 #include "core/calib/mag_calibration.hpp"
 
 namespace sins::calib {
@@ -119,7 +123,9 @@ INSTANTIATE_TEST_SUITE_P(
       return std::string("row_") + (info.param.name[0] == '1' ? "x" : "") + info.param.name;
     });
 
-// Columns mx,my,mz (and ax,ay,az when present) of a CSV with a header row, by name.
+// Magnetometer columns (and accelerometer columns when present) of a CSV with a header row, by
+// name: the project's mx,my,mz (uT) / ax,ay,az (m/s^2), or the x-io form "Magnetometer X (uT)" /
+// "Accelerometer X (g)".
 struct Capture {
   std::vector<Eigen::Vector3d> mag_uT;
   std::vector<Eigen::Vector3d> acc_m_s2;
@@ -135,73 +141,136 @@ Capture readColumns(const std::string& path) {
   for (std::string name; std::getline(header, name, ',');) {
     names.push_back(name);
   }
-  auto column = [&](const char* name) {
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      if (names[i] == name) {
-        return static_cast<int>(i);
+  auto column = [&](std::initializer_list<const char*> candidates) {
+    for (const char* candidate : candidates) {
+      for (std::size_t i = 0; i < names.size(); ++i) {
+        if (names[i] == candidate) {
+          return static_cast<int>(i);
+        }
       }
     }
     return -1;
   };
-  const int mx = column("mx");
-  const int ax = column("ax");
+  const int mx = column({"mx", "Magnetometer X (uT)"});
+  const int ax_si = column({"ax"});
+  const int ax_g = column({"Accelerometer X (g)"});
+  const int ax = ax_si >= 0 ? ax_si : ax_g;
+  const double acc_scale = ax_si >= 0 ? 1.0 : 9.80665;
+  if (mx < 0) {
+    return c;
+  }
   while (std::getline(in, line)) {
     std::vector<double> v;
     std::stringstream row(line);
     for (std::string field; std::getline(row, field, ',');) {
-      v.push_back(std::stod(field));
+      v.push_back(std::strtod(field.c_str(), nullptr));
+    }
+    if (v.size() < names.size()) {
+      continue;
     }
     c.mag_uT.emplace_back(v[mx], v[mx + 1], v[mx + 2]);
     if (ax >= 0) {
-      c.acc_m_s2.emplace_back(v[ax], v[ax + 1], v[ax + 2]);
+      c.acc_m_s2.emplace_back(acc_scale * Eigen::Vector3d(v[ax], v[ax + 1], v[ax + 2]));
     }
   }
   return c;
 }
 
+// "broad/02_x.csv" -> "broad_02_x": test names from file names.
+std::string fileTestName(const ::testing::TestParamInfo<const char*>& info) {
+  std::string name = info.param;
+  name = name.substr(0, name.find('.'));
+  for (char& ch : name) {
+    if (!std::isalnum(static_cast<unsigned char>(ch))) {
+      ch = '_';
+    }
+  }
+  return name;
+}
+
 class CalibRealDataFile : public ::testing::TestWithParam<const char*> {};
 
+// The sphere captures among the real files: turned through every orientation for calibration.
+bool isSphereCapture(const std::string& file) {
+  return file == "hmc5883l_full_sphere.csv" || file == "qmc5883l_sphere.csv" ||
+         file == "acc_mag_rotation.csv";
+}
+
 // The auto calibration against the direct algebraic fit (the full 10-parameter quadric on every
-// point, no rejection): within 2 % of its |m| spread, the bar for every real file.
-TEST_P(CalibRealDataFile, SpreadWithinTwoPercentOfTheDirectAlgebraicFit) {
+// point, no rejection), the bar for the real files: every file gives a calibration;
+// an accepted one is within 2 % (relative) of the direct fit's |m| spread, and one of the same
+// (full) model is never more than 2 % worse. The sphere captures are accepted. The other files
+// are not calibration captures (BROAD's trials cover the sphere unevenly, some beside magnets;
+// Fusion's is hand-held for 135 s): they give lower models or rejections, and the spread of a
+// lower model is not comparable with a 10-parameter fit to a patch of the sphere.
+TEST_P(CalibRealDataFile, WithinTwoPercentOfTheDirectAlgebraicFit) {
   const std::string path = std::string(SINS_SHARED_DATA_DIR) + "/" + GetParam();
   if (!std::ifstream(path)) {
     GTEST_SKIP() << "not found: " << path;
   }
   const Capture c = readColumns(path);
+  ASSERT_GT(c.mag_uT.size(), 1000u);
   MagCalibrationParams direct;
   direct.model = MagModel::kFull;
   direct.outlier_iterations = 0;
   const MagCalibrationResult d = calibrateMagnetometer(c.mag_uT, direct);
   const MagCalibrationResult r = calibrateMagnetometer(c.mag_uT);
-  ASSERT_TRUE(d.ok && r.ok) << d.error << r.error;
+  ASSERT_TRUE(r.ok) << r.error;
   const double relative =
-      (r.metrics.variance_percent - d.metrics.variance_percent) / d.metrics.variance_percent;
+      d.ok ? (r.metrics.variance_percent - d.metrics.variance_percent) / d.metrics.variance_percent
+           : kNotAvailable;
   std::printf(
-      "[ metrics  ] %s: %zu points, model %s, spread %.3f %% (direct fit %.3f %%, %+.2f %% "
+      "[ metrics  ] %s: %zu points, model %s, spread %.3f %% (direct fit %s, %+.2f %% "
       "relative), field %.2f uT, gaps %.0f %%, wobble %.2f %%, %zu rejected, accepted %d\n",
       GetParam(), r.metrics.sample_count, magModelName(r.calibration.model),
-      r.metrics.variance_percent, d.metrics.variance_percent, 100.0 * relative,
-      r.calibration.field_uT, r.metrics.gaps_percent, r.metrics.wobble_percent,
+      r.metrics.variance_percent,
+      d.ok ? (std::to_string(d.metrics.variance_percent).substr(0, 5) + " %").c_str() : "failed",
+      100.0 * relative, r.calibration.field_uT, r.metrics.gaps_percent, r.metrics.wobble_percent,
       r.metrics.outlier_count, r.acceptance.accepted ? 1 : 0);
+  if (!r.screening.empty()) {
+    std::printf("[ metrics  ]   screened: %s\n", r.screening.c_str());
+  }
   for (const auto& f : r.acceptance.failed_checks) {
     std::printf("[ metrics  ]   failed: %s\n", f.c_str());
   }
-  EXPECT_LT(std::abs(relative), 0.02);
+  if (!d.ok) {
+    std::printf("[ metrics  ]   direct fit: %s\n", d.error.c_str());
+  }
+  EXPECT_EQ(r.acceptance.accepted, isSphereCapture(GetParam()));
+  if (r.acceptance.accepted) {
+    ASSERT_TRUE(d.ok) << d.error;
+    EXPECT_LT(std::abs(relative), 0.02);
+  }
+  if (d.ok && r.calibration.model == MagModel::kFull) {
+    EXPECT_LT(relative, 0.02);
+  }
 }
 
+// Every real file of ../shared/data with magnetometer samples.
 INSTANTIATE_TEST_SUITE_P(SharedData, CalibRealDataFile,
                          ::testing::Values("hmc5883l_full_sphere.csv", "qmc5883l_sphere.csv",
-                                           "acc_mag_rotation.csv"),
-                         [](const auto& info) {
-                           std::string name = info.param;
-                           return name.substr(0, name.find('.'));
-                         });
+                                           "acc_mag_rotation.csv", "fusion_sensor_data.csv",
+                                           "broad/02_undisturbed_slow_rotation_B.csv",
+                                           "broad/05_undisturbed_slow_rotation_with_breaks_B.csv",
+                                           "broad/07_undisturbed_fast_rotation_B.csv",
+                                           "broad/09_undisturbed_fast_rotation_with_breaks_B.csv",
+                                           "broad/11_undisturbed_slow_translation_B.csv",
+                                           "broad/16_undisturbed_fast_translation_B.csv",
+                                           "broad/25_disturbed_tapping_B.csv",
+                                           "broad/27_disturbed_phone_vibration_B.csv",
+                                           "broad/29_disturbed_stationary_magnet_B.csv",
+                                           "broad/31_disturbed_stationary_magnet_D.csv",
+                                           "broad/33_disturbed_attached_magnet_2cm.csv",
+                                           "broad/35_disturbed_attached_magnet_4cm.csv"),
+                         fileTestName);
 
-// The real board with an accelerometer beside the magnetometer: the gravity-field angle must be
-// constant once the alignment is applied.
-TEST(CalibRealData, AccMagRotationAlignment) {
-  const std::string path = std::string(SINS_SHARED_DATA_DIR) + "/acc_mag_rotation.csv";
+// Real boards with an accelerometer beside the magnetometer (acc_mag_rotation.csv) or in one
+// package (BROAD's myon aktos-t, the rotation trials): the identity map fits, and the measured
+// alignment makes the gravity-field angle steadier than the identity does.
+class CalibRealDataAlignment : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CalibRealDataAlignment, IdentityFitsAndTheAlignmentSteadiesTheDipAngle) {
+  const std::string path = std::string(SINS_SHARED_DATA_DIR) + "/" + GetParam();
   if (!std::ifstream(path)) {
     GTEST_SKIP() << "not found: " << path;
   }
@@ -216,11 +285,52 @@ TEST(CalibRealData, AccMagRotationAlignment) {
   const MagAlignmentResult a =
       estimateMagAlignment(m_sensor, c.acc_m_s2, Eigen::Matrix3d::Identity());
   ASSERT_TRUE(a.ok) << a.error;
-  std::printf("[ metrics  ] acc_mag_rotation: dip without alignment %.2f +- %.2f deg; %s\n",
+  std::printf("[ metrics  ] %s: dip without alignment %.2f +- %.2f deg; %s\n", GetParam(),
               cal.metrics.dip_angle_mean_deg, cal.metrics.dip_angle_std_deg, a.message.c_str());
-  // The measured rotation makes the angle steadier than the identity does.
+  EXPECT_TRUE(a.given_map_fits) << a.message;
+  EXPECT_EQ(a.axis_map_body_sensor, Eigen::Matrix3d::Identity());
   EXPECT_LE(a.residual_deg, a.given_residual_deg);
   EXPECT_LT(a.residual_deg, 3.0);
+  EXPECT_LT(a.alignment_angle_deg, 2.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, CalibRealDataAlignment,
+                         ::testing::Values("acc_mag_rotation.csv",
+                                           "broad/02_undisturbed_slow_rotation_B.csv",
+                                           "broad/05_undisturbed_slow_rotation_with_breaks_B.csv"),
+                         fileTestName);
+
+// BROAD's fast rotation trials cover half the sphere (a rejected diagonal calibration, wobble
+// about 40 %) and their "still" samples include turning ones: the rotation that fits is 16-24 deg
+// and explains almost nothing, so no alignment is reported rather than a wrong one.
+TEST(CalibRealData, UndeterminedAlignmentIsAnErrorNotAnAnswer) {
+  for (const char* file : {"broad/07_undisturbed_fast_rotation_B.csv",
+                           "broad/09_undisturbed_fast_rotation_with_breaks_B.csv"}) {
+    const std::string path = std::string(SINS_SHARED_DATA_DIR) + "/" + file;
+    if (!std::ifstream(path)) {
+      GTEST_SKIP() << "not found: " << path;
+    }
+    const Capture c = readColumns(path);
+    const MagCalibrationResult cal = calibrateMagnetometer(c.mag_uT, {}, c.acc_m_s2);
+    ASSERT_TRUE(cal.ok) << cal.error;
+    EXPECT_FALSE(cal.acceptance.accepted);
+    std::vector<Eigen::Vector3d> m_sensor;
+    for (const auto& m : c.mag_uT) {
+      m_sensor.push_back(cal.calibration.applyInSensorFrame(m));
+    }
+    const MagAlignmentResult a =
+        estimateMagAlignment(m_sensor, c.acc_m_s2, Eigen::Matrix3d::Identity());
+    std::printf("[ metrics  ] %s: %s\n", file, a.ok ? a.message.c_str() : a.error.c_str());
+    EXPECT_FALSE(a.ok);
+    EXPECT_NE(a.error.find("the still poses do not determine it"), std::string::npos) << a.error;
+    // The board step does not even try on a rejected calibration.
+    MagCalibrationResult r = cal;
+    const MagBoardCheck board =
+        describeBoard(c.mag_uT, c.acc_m_s2, Eigen::Matrix3d::Identity(), &r);
+    EXPECT_FALSE(board.measured);
+    EXPECT_NE(board.note.find("the calibration was rejected"), std::string::npos) << board.note;
+    EXPECT_EQ(r.calibration.alignment_body, Eigen::Matrix3d::Identity());
+  }
 }
 
 }  // namespace
