@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/calib/motioncal_packet.hpp"
 #include "io/calib/mag_calibration_file.hpp"
 
 namespace sins::headless {
@@ -21,9 +22,14 @@ std::string calibrationReport(const calib::MagCalibrationResult& r) {
   const auto& c = r.calibration;
   std::string s;
   s += std::string("model: ") + calib::magModelName(c.model) + " (" + r.model_reason + ")\n";
-  s += line("points: %.0f (%.0f used, %.0f outliers rejected)\n",
-            static_cast<double>(m.sample_count), static_cast<double>(m.inlier_count),
-            static_cast<double>(m.outlier_count));
+  s += line("points: %.0f (%.0f used, %.0f rejected)\n", static_cast<double>(m.sample_count),
+            static_cast<double>(m.inlier_count), static_cast<double>(m.outlier_count));
+  if (!r.screening.empty())
+    s += "screened out: " + r.screening + "\n";
+  const std::size_t residual_outliers = m.outlier_count - m.nonfinite_count - m.far_count;
+  if (residual_outliers > 0)
+    s += line("residual outliers: %.0f samples off the fitted ellipsoid, rejected\n",
+              static_cast<double>(residual_outliers));
   s += line("hard iron b: %.3f %.3f %.3f uT\n", c.hard_iron_uT.x(), c.hard_iron_uT.y(),
             c.hard_iron_uT.z());
   for (int i = 0; i < 3; ++i)
@@ -47,14 +53,17 @@ std::string calibrationReport(const calib::MagCalibrationResult& r) {
   return s;
 }
 
-void addCalibrationFiles(io::OutputTransaction& files, const calib::MagCalibrationResult& r,
-                         std::uint16_t cycle_count, const CalibrationOutputs& out) {
-  const io::MagCalibrationRecord record = io::makeMagCalibrationRecord(r, cycle_count);
+void addCalibrationFiles(io::OutputTransaction& files, const io::MagCalibrationRecord& record,
+                         const CalibrationOutputs& out) {
   files.add(out.json).write(io::magCalibrationToJson(record));
   if (!out.c_header.isEmpty())
-    files.add(out.c_header).write(io::magCalibrationToCHeader(record));
+    files.add(out.c_header).write(io::magCalibrationToCHeader(record, out.header_time));
   if (!out.ini.isEmpty())
     files.add(out.ini).write(io::magCalibrationToIni(record));
+  if (!out.motioncal.isEmpty()) {
+    const calib::MotionCalPacket p = calib::motionCalPacket(record.calibration);
+    files.add(out.motioncal).write(std::string(p.begin(), p.end()));
+  }
 }
 
 }  // namespace sins::headless

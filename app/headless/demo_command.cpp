@@ -199,8 +199,12 @@ int runDemo(const QStringList& args) {
     return fail(kCommand, "calibration fit failed: " + cal.error);
   const CalibrationOutputs cal_files{dir.filePath(QStringLiteral("calibration.json")),
                                      dir.filePath(QStringLiteral("calibration.h")),
-                                     dir.filePath(QStringLiteral("calibration.ini"))};
-  addCalibrationFiles(files, cal, device.mag.cycle_count, cal_files);
+                                     dir.filePath(QStringLiteral("calibration.ini")),
+                                     {},
+                                     false};
+  addCalibrationFiles(
+      files, io::makeMagCalibrationRecord(cal, device.mag.cycle_count, "PNI RM3100 (simulated)"),
+      cal_files);
   if (!files.ok())
     return fail(kCommand, files.error());
   cout << "== calibration tumble (" << tumble.mag.size() << " magnetometer samples)\n"

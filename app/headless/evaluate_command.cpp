@@ -18,6 +18,7 @@
 #include "core/analysis/orientation_error_svg.hpp"
 #include "core/types/samples.hpp"
 #include "io/analysis/orientation_csv_reader.hpp"
+#include "io/file/output_transaction.hpp"
 
 namespace sins::headless {
 namespace {
@@ -171,22 +172,19 @@ int runEvaluate(const QStringList& args) {
   }
   o[QStringLiteral("phases")] = phases;
 
+  io::OutputTransaction files;  // all or nothing (docs/headless.md)
   if (parser.isSet(summary)) {
     const QByteArray json = QJsonDocument(o).toJson(QJsonDocument::Indented);
-    if (const std::string err =
-            writeWholeFile(parser.value(summary), std::string_view(json.constData(), json.size()));
-        !err.empty())
-      return fail(kCommand, err);
+    files.add(parser.value(summary)).write(std::string_view(json.constData(), json.size()));
   }
   if (parser.isSet(plot)) {
     const std::string title =
         "Orientation error: " + QFileInfo(parser.value(track)).fileName().toStdString() +
         " against " + QFileInfo(parser.value(truth)).fileName().toStdString();
-    if (const std::string err = writeWholeFile(
-            parser.value(plot), analysis::orientationErrorSvg(e, pairing.t_s, title));
-        !err.empty())
-      return fail(kCommand, err);
+    files.add(parser.value(plot)).write(analysis::orientationErrorSvg(e, pairing.t_s, title));
   }
+  if (!files.commit())
+    return fail(kCommand, files.error());
 
   QTextStream out(stdout);
   out << "evaluate: " << parser.value(track) << " against " << parser.value(truth) << "\n";

@@ -65,10 +65,20 @@ struct MagCalibration {
   Eigen::Vector3d hard_iron_uT = Eigen::Vector3d::Zero();     ///< ellipsoid centre b, uT
   double field_uT = 0.0;                                      ///< calibrated field strength, uT
   MagModel model = MagModel::kFull;                           ///< model that produced it
+  /// The board: magnetometer axes into the IMU body frame, a signed permutation (how the chip
+  /// is mounted; axis_map.hpp), then the small fixed rotation between the two chips (measured
+  /// from still poses: mag_alignment.hpp). Identity: the sensor frame is the body frame.
+  Eigen::Matrix3d axis_map_body_sensor = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d alignment_body = Eigen::Matrix3d::Identity();
 
-  /// m_cal = W (m_raw - b), uT.
-  Eigen::Vector3d apply(const Eigen::Vector3d& m_raw_uT) const {
+  /// Calibrated field in the magnetometer's own axes: W (m_raw - b), uT.
+  Eigen::Vector3d applyInSensorFrame(const Eigen::Vector3d& m_raw_uT) const {
     return soft_iron_W * (m_raw_uT - hard_iron_uT);
+  }
+  /// Calibrated field in the IMU body frame: alignment * axis_map * W (m_raw - b), uT. This is
+  /// where the board description reaches every consumer of raw samples.
+  Eigen::Vector3d apply(const Eigen::Vector3d& m_raw_uT) const {
+    return alignment_body * (axis_map_body_sensor * applyInSensorFrame(m_raw_uT));
   }
 };
 
@@ -83,22 +93,27 @@ struct FieldStats {
 constexpr double kNotAvailable = std::numeric_limits<double>::quiet_NaN();
 
 struct MagCalibrationMetrics {
-  std::size_t sample_count = 0;    ///< points given
-  std::size_t inlier_count = 0;    ///< points used by the final fit
-  std::size_t outlier_count = 0;   ///< points rejected as disturbances
-  double field_uT = 0.0;           ///< fitted (or reference) field strength
-  double fit_error_uT = 0.0;       ///< RMS of |m_cal| - field over inliers, uT
-  double fit_error_percent = 0.0;  ///< the same relative to the field, %
-  double variance_percent = 0.0;   ///< std/mean of |m_cal| over inliers, %
-  double gaps_percent = 0.0;       ///< % of the 100 cells (calibrated directions) without a point
-  double wobble_percent = 0.0;     ///< |mean of per-cell mean m_cal| / field, %
-  FieldStats raw_field;            ///< |m_raw| of all points (before calibration)
-  FieldStats calibrated_field;     ///< |m_cal| of the inliers (after calibration)
-  double condition_number = 0.0;   ///< of the conditioned normal matrix of the final fit
+  std::size_t sample_count = 0;     ///< points given
+  std::size_t inlier_count = 0;     ///< points used by the final fit
+  std::size_t outlier_count = 0;    ///< all points not used (screened + residual outliers)
+  std::size_t nonfinite_count = 0;  ///< screened out before the fit: NaN or infinite
+  std::size_t far_count = 0;        ///< screened out before the fit: far outside the field
+  double field_uT = 0.0;            ///< fitted (or reference) field strength
+  double fit_error_uT = 0.0;        ///< RMS of |m_cal| - field over inliers, uT
+  double fit_error_percent = 0.0;   ///< the same relative to the field, %
+  double variance_percent = 0.0;    ///< std/mean of |m_cal| over inliers, %
+  double gaps_percent = 0.0;        ///< % of the 100 cells (calibrated directions) without a point
+  double wobble_percent = 0.0;      ///< |mean of per-cell mean m_cal| / field, %
+  FieldStats raw_field;             ///< |m_raw| of the points that passed screening
+  FieldStats calibrated_field;      ///< |m_cal| of the inliers (after calibration)
+  double condition_number = 0.0;    ///< of the conditioned normal matrix of the final fit
   Eigen::Vector3d hard_iron_sigma_uT = Eigen::Vector3d::Zero();  ///< 1-sigma of b per axis
   double dip_angle_mean_deg = kNotAvailable;                     ///< with accelerometer data only
   double dip_angle_std_deg = kNotAvailable;  ///< spread of the dip angle, with accel only
   CellCounts cell_counts{};                  ///< inliers per cell (calibrated directions)
+  /// The measurement behind calibration.alignment_body (mag_board.hpp); NaN: not measured.
+  double alignment_residual_deg = kNotAvailable;  ///< RMS gravity-field angle residual
+  Eigen::Vector3d alignment_sigma_deg = Eigen::Vector3d::Constant(kNotAvailable);  ///< about x y z
 };
 
 /// Verdict of the acceptance rule; failed_checks says what failed and why, in plain words.
@@ -114,9 +129,14 @@ struct MagCalibrationResult {
   MagCalibrationMetrics metrics;
   MagAcceptance acceptance;
   std::string model_reason;  ///< why this model was used
+  /// The points rejected before the fit, in words ("3 samples far outside the field (...),
+  /// rejected"); empty when none were. The counts are in metrics.
+  std::string screening;
 };
 
-/// Fits a calibration to raw magnetometer points (uT, sensor frame). Optional accelerometer
+/// Fits a calibration to raw magnetometer points (uT, sensor frame). Points that cannot be
+/// measurements (non-finite, far outside the field: mag_screening.hpp) are rejected first, then
+/// the model is chosen and fitted, then residual outliers are rejected. Optional accelerometer
 /// specific force (any unit, same length as points, taken at the same instants) adds the
 /// dip-angle metrics. Never throws for bad input: ok = false with the reason in error.
 MagCalibrationResult calibrateMagnetometer(std::span<const Eigen::Vector3d> points_uT,
