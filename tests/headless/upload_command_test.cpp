@@ -13,6 +13,7 @@
 #include "app/headless/headless.hpp"
 #include "core/calib/motioncal_packet.hpp"
 #include "io/calib/mag_calibration_file.hpp"
+#include "io/file/output_file.hpp"
 #include "io/pty_pair.hpp"
 
 namespace sins::headless {
@@ -37,7 +38,7 @@ QString writeCalibration(const QTemporaryDir& dir, bool accepted) {
   rec.accepted = accepted;
   rec.created_utc = "2026-12-17T06:00:00Z";
   const QString path = dir.filePath(accepted ? "cal.ini" : "rejected.json");
-  EXPECT_TRUE(io::writeTextFileAtomically(
+  EXPECT_TRUE(io::writeFileAtomically(
                   path, accepted ? io::magCalibrationToIni(rec) : io::magCalibrationToJson(rec))
                   .empty());
   return path;

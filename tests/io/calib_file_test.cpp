@@ -17,6 +17,7 @@
 
 #include "core/calib/axis_map.hpp"
 #include "io/calib/mag_calibration_file.hpp"
+#include "io/file/output_file.hpp"
 #include "sins/version.hpp"
 
 namespace sins::io {
@@ -324,7 +325,7 @@ TEST(CalibFile, EveryFormatNamesDeviceCycleCountVerdictAndBoard) {
   EXPECT_NE(files[2].second.find("#define SINS_MAG_CAL_ACCEPTED 0"), std::string::npos);
   EXPECT_EQ(files[2].second.find("sins_mag_cal_apply_counts"), std::string::npos);
   for (const auto& [path, text] : files) {
-    ASSERT_TRUE(writeTextFileAtomically(path, text).empty());
+    ASSERT_TRUE(writeFileAtomically(path, text).empty());
     const MagCalibrationFileResult back = readMagCalibrationFile(path);
     ASSERT_TRUE(back.ok) << back.error;
     EXPECT_FALSE(back.record.accepted) << path.toStdString();
@@ -335,7 +336,7 @@ TEST(CalibFile, EveryFormatNamesDeviceCycleCountVerdictAndBoard) {
               1e-6)
         << path.toStdString();
   }
-  ASSERT_TRUE(writeTextFileAtomically(dir.filePath("x.txt"), "hello\n").empty());
+  ASSERT_TRUE(writeFileAtomically(dir.filePath("x.txt"), "hello\n").empty());
   const MagCalibrationFileResult junk = readMagCalibrationFile(dir.filePath("x.txt"));
   EXPECT_FALSE(junk.ok);
   EXPECT_NE(junk.error.find("not a calibration file"), std::string::npos) << junk.error;
