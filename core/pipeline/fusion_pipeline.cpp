@@ -99,8 +99,16 @@ bool FusionPipeline::suspendAccelerometer(const ImuSample& imu) {
     pushed_since_s_ = imu.t_s;
   pushed_ = pushed;
   // A tap or the start of a hand's movement is shorter than a push.
-  if (pushed && imu.t_s - pushed_since_s_ >= params_.suspension_min_push_s)
+  const bool long_push = pushed && imu.t_s - pushed_since_s_ >= params_.suspension_min_push_s;
+  // A ride happens on the platform: leaving it (a hand lifts and turns the body) ends the ride,
+  // so a body put down after being handled is not taken for one that rides on.
+  if (!level) {
+    if (ride_ || long_push)
+      ++counters_.acc_off_platform;
+    ride_ = false;
+  } else if (long_push) {
     ride_ = true;
+  }
   // A ride lasts until the next stop: the ZUPT, or the AHRS's rest test without a push's
   // acceleration (a still body whose ZUPT is late). Turning or speeding up, it goes on.
   const ahrs::AhrsState& a = ahrs_.state();
@@ -109,10 +117,7 @@ bool FusionPipeline::suspendAccelerometer(const ImuSample& imu) {
   if (last_dr_.zupt ||
       (resting && !pushed && last_dr_.vel_nav_m_s.norm() < params_.suspension_min_speed_m_s))
     ride_ = false;
-  const bool moving = ride_;
-  bool suspend = moving && level;
-  if (moving && !level)
-    ++counters_.acc_off_platform;
+  const bool suspend = ride_;
   if (suspend && !suspended_)
     suspended_since_s_ = imu.t_s;
   if (suspend && imu.t_s - suspended_since_s_ > params_.max_acc_suspension_s) {

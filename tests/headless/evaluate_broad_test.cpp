@@ -58,7 +58,10 @@ class EvaluateBroad : public ::testing::Test {
     names_ = trials();
     if (names_.size() != 12)
       GTEST_SKIP() << "the 12 BROAD recordings are not in " << kBroad;
-    dir_ = fs::temp_directory_path() / "sins_evaluate_broad";
+    // One folder per test: ctest runs the tests of this file in parallel.
+    dir_ = fs::temp_directory_path() /
+           ("sins_evaluate_broad_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::create_directories(dir_);
   }
   void TearDown() override {
@@ -142,10 +145,9 @@ TEST_F(EvaluateBroad, MekfBeatsTheBestPublishedFilterOnAverage) {
     heading += r.heading_deg;
     inclination += r.inclination_deg;
     worst = std::max(worst, r.total_deg);
-    // The per-recording bars that hold: ZUPT on most still samples, the accelerometer
-    // almost never suspended there (the residue: the last samples of a ride before its ZUPT).
-    EXPECT_GE(zupt_pct, 93.0) << name;
-    EXPECT_LT(r.suspended_at_still, r.still / 100) << name;
+    // ZUPT on (nearly) every still sample; the accelerometer never suspended on one.
+    EXPECT_GE(zupt_pct, 94.0) << name;
+    EXPECT_EQ(r.suspended_at_still, 0u) << name;
   }
   const double n = static_cast<double>(names_.size());
   std::printf("[broad] mekf mean total %.3f heading %.3f inclination %.3f deg, worst %.2f deg\n",
