@@ -6,6 +6,7 @@
 // offset); the "lab floor" profile (profile.hpp) adds the body-bias baseline model.
 #include <cstdint>
 
+#include "core/dr/zupt_ins_params.hpp"
 #include "core/types/samples.hpp"
 
 namespace sins::dr {
@@ -70,18 +71,33 @@ enum class ZuptMode : std::uint8_t {
 };
 
 /// Zero-velocity detectors of I. Skog, P. Handel, J.-O. Nilsson, J. Rantakokko, "Zero-velocity
-/// detection - an algorithm evaluation", IEEE Trans. Biomed. Eng. 57(11), 2010. Each computes a
-/// test statistic T over a window of W body-frame samples; the sample is stationary if T < gamma.
+/// detection - an algorithm evaluation", IEEE Trans. Biomed. Eng. 57(11), 2010, and the MBGTD of
+/// B. Wagstaff, V. Peretroukhin, J. Kelly (IPIN 2017, utiasSTARS/pyshoe). Each computes a test
+/// statistic T over a window of W body-frame samples, in units of the sensor's noise; the sample
+/// is stationary if T < gamma. pyshoe's names: SHOE = kGlrtShoe, ARED = kAngularRateEnergy,
+/// AMVD = kAccMovingVariance, MBGTD = kMbgtd.
 enum class DetectorType : std::uint8_t {
-  /// MV: T = 1/(sigma_a^2 W) sum ||a_k - mean(a)||^2
+  /// MV / AMVD: T = 1/(sigma_a^2 W) sum ||a_k - mean(a)||^2
   kAccMovingVariance,
   /// MAG: T = 1/(sigma_a^2 W) sum (||a_k|| - g)^2
   kAccMagnitude,
-  /// ARE: T = 1/(sigma_w^2 W) sum ||w_k||^2
+  /// ARE / ARED: T = 1/(sigma_w^2 W) sum ||w_k||^2
   kAngularRateEnergy,
   /// GLRT / SHOE: T = 1/W sum [ ||a_k - g mean(a)/||mean(a)|| ||^2 / sigma_a^2
   ///                           + ||w_k||^2 / sigma_w^2 ]
   kGlrtShoe,
+  /// MBGTD: T = D^2 / sigma_a^2, D the largest mean distance ||a_p - a_q|| between the samples
+  /// before a split of the window (p <= i) and after a later one (q >= j), over all i < j.
+  kMbgtd,
+};
+
+/// Where the noise sigmas that normalise T come from.
+enum class NoiseSource : std::uint8_t {
+  kGiven,  ///< sigma_acc_m_s2 and sigma_gyro_rad_s as set
+  /// Those values until the detector has said "stationary" for noise_window_samples in a row;
+  /// then the white noise measured over that still run (from consecutive differences, so a slow
+  /// sway is not noise; RMS over the axes).
+  kFirstStillWindow,
 };
 
 struct DetectorParams {
@@ -95,9 +111,30 @@ struct DetectorParams {
   double gravity_m_s2 = 0.0;
   /// Subtract the mean gyro rate of the alignment period (turn-on bias) before ARE and SHOE.
   bool remove_gyro_bias = true;
+  NoiseSource noise_source = NoiseSource::kGiven;
+  /// Length of the still run the noise is measured on (kFirstStillWindow), samples.
+  int noise_window_samples = 400;
+  /// Adaptive: measure the noise again on every later still run of noise_window_samples and
+  /// follow it (each new measurement weighs noise_adapt_weight), so T stays in units of the
+  /// sensor's present noise (temperature, vibration of the floor). Needs kFirstStillWindow.
+  bool adaptive_noise = false;
+  double noise_adapt_weight = 0.2;  ///< weight of a new still-run measurement, (0, 1]
+};
+
+/// Which navigator turns the IMU samples into a track.
+enum class Navigator : std::uint8_t {
+  /// The article's dead reckoning (dead_reckoning.hpp) on the AHRS attitude: the chair and
+  /// cart profiles.
+  kArticle,
+  /// The foot-mounted ZUPT-aided INS (zupt_ins.hpp) on the raw IMU, with its own attitude.
+  kZuptIns,
 };
 
 struct DeadReckoningParams {
+  Navigator navigator = Navigator::kArticle;
+  /// kZuptIns only (it also uses detector and max_step_s; the article's rules do not apply).
+  ZuptInsParams zupt_ins;
+
   // --- eq. 14: a_n = C_b^n a_b - a_n0 -----------------------------------------------------------
   InitialSpecificForce initial_specific_force = InitialSpecificForce::kEstimateAtStart;
   /// Length of the static period at start averaged into a_n0 (kEstimateAtStart), seconds.

@@ -149,10 +149,23 @@ constexpr EnumName<DetectorType> kDetectorNames[] = {
     {DetectorType::kAccMagnitude, "acc_magnitude"},
     {DetectorType::kAngularRateEnergy, "angular_rate_energy"},
     {DetectorType::kGlrtShoe, "glrt_shoe"},
+    {DetectorType::kMbgtd, "mbgtd"},
+};
+constexpr EnumName<NoiseSource> kNoiseSourceNames[] = {
+    {NoiseSource::kGiven, "given"},
+    {NoiseSource::kFirstStillWindow, "first_still_window"},
+};
+constexpr EnumName<Navigator> kNavigatorNames[] = {
+    {Navigator::kArticle, "article"},
+    {Navigator::kZuptIns, "zupt_ins"},
 };
 
 const std::vector<Field>& fields() {
   static const std::vector<Field> kFields = {
+      enumField(
+          "navigator",
+          "article (the article's DR on the AHRS attitude) | zupt_ins (foot-mounted INS)",
+          [](auto& p) -> auto& { return p.navigator; }, kNavigatorNames),
       enumField(
           "initial_specific_force",
           "a_n0 of eq. 14: estimate_at_start | earth_enu | earth_ned | external",
@@ -191,7 +204,9 @@ const std::vector<Field>& fields() {
           "vel_unchanged_threshold_m_s", "'unchanged' band of v_n, m/s",
           [](auto& p) -> auto& { return p.vel_unchanged_threshold_m_s; }, 0.0, 1e3),
       enumField(
-          "detector_type", "acc_moving_variance | acc_magnitude | angular_rate_energy | glrt_shoe",
+          "detector_type",
+          "acc_moving_variance (AMVD) | acc_magnitude | angular_rate_energy (ARED) | glrt_shoe "
+          "(SHOE) | mbgtd",
           [](auto& p) -> auto& { return p.detector.type; }, kDetectorNames),
       intField(
           "detector_window_samples", "detector window W, samples",
@@ -208,6 +223,53 @@ const std::vector<Field>& fields() {
       doubleField(
           "detector_gravity_m_s2", "g used by acc_magnitude and glrt_shoe, m/s^2",
           [](auto& p) -> auto& { return p.detector.gravity_m_s2; }, 0.0, 100.0),
+      enumField(
+          "detector_noise_source",
+          "given (the sigmas above) | first_still_window (measured on the first still run)",
+          [](auto& p) -> auto& { return p.detector.noise_source; }, kNoiseSourceNames),
+      intField(
+          "detector_noise_window_samples", "still run the noise is measured on, samples",
+          [](auto& p) -> auto& { return p.detector.noise_window_samples; }, 2, 1000000),
+      boolField(
+          "detector_adaptive_noise", "measure the noise again on every later still run",
+          [](auto& p) -> auto& { return p.detector.adaptive_noise; }),
+      doubleField(
+          "ins_acc_noise_m_s2_rt_hz", "zupt_ins: accelerometer white noise, m/s^2/sqrt(Hz)",
+          [](auto& p) -> auto& { return p.zupt_ins.acc_noise_m_s2_rt_hz; }, 1e-9, 100.0),
+      doubleField(
+          "ins_gyro_noise_rad_s_rt_hz", "zupt_ins: gyro white noise, rad/s/sqrt(Hz)",
+          [](auto& p) -> auto& { return p.zupt_ins.gyro_noise_rad_s_rt_hz; }, 1e-9, 10.0),
+      doubleField(
+          "ins_initial_acc_bias_sigma_m_s2",
+          "zupt_ins: accelerometer bias 1-sigma at alignment, m/s^2",
+          [](auto& p) -> auto& { return p.zupt_ins.initial_acc_bias_sigma_m_s2; }, 0.0, 100.0),
+      doubleField(
+          "ins_initial_gyro_bias_sigma_rad_s", "zupt_ins: gyro bias 1-sigma at alignment, rad/s",
+          [](auto& p) -> auto& { return p.zupt_ins.initial_gyro_bias_sigma_rad_s; }, 0.0, 10.0),
+      doubleField(
+          "ins_zupt_velocity_sigma_m_s", "zupt_ins: ZUPT velocity noise, m/s",
+          [](auto& p) -> auto& { return p.zupt_ins.zupt_velocity_sigma_m_s; }, 1e-9, 10.0),
+      boolField(
+          "ins_zero_rate_update", "zupt_ins: zero angular rate update when the gyro is at rest",
+          [](auto& p) -> auto& { return p.zupt_ins.zero_rate_update; }),
+      doubleField(
+          "ins_zero_rate_max_energy", "zupt_ins: rest if the rate energy is below (noise units)",
+          [](auto& p) -> auto& { return p.zupt_ins.zero_rate_max_energy; }, 0.0, 1e9),
+      boolField(
+          "ins_heading_drift_reduction", "zupt_ins: hold the heading over straight walking",
+          [](auto& p) -> auto& { return p.zupt_ins.heading_drift_reduction; }),
+      doubleField(
+          "ins_hdr_max_heading_change_rad", "zupt_ins: larger changes between stances are turns",
+          [](auto& p) -> auto& { return p.zupt_ins.hdr_max_heading_change_rad; }, 0.0, 3.2),
+      doubleField(
+          "ins_hdr_heading_sigma_rad", "zupt_ins: heading noise between stances, rad",
+          [](auto& p) -> auto& { return p.zupt_ins.hdr_heading_sigma_rad; }, 1e-9, 3.2),
+      doubleField(
+          "ins_alignment_min_duration_s", "zupt_ins: shortest still run trusted to align, s",
+          [](auto& p) -> auto& { return p.zupt_ins.alignment_min_duration_s; }, 0.0, 60.0),
+      doubleField(
+          "ins_alignment_max_duration_s", "zupt_ins: longest still window averaged, s",
+          [](auto& p) -> auto& { return p.zupt_ins.alignment_max_duration_s; }, 0.0, 600.0),
       boolField(
           "baseline_cancellation", "estimate and subtract the baseline shift of a_n",
           [](auto& p) -> auto& { return p.baseline_cancellation; }),
@@ -384,18 +446,25 @@ std::vector<DeadReckoningProfile> builtinProfiles() {
   cart.params.max_acc_m_s2 = 2.0;
   list.push_back(cart);
 
-  // Foot-mounted: the classic ZUPT-aided pedestrian case (Skog et al.): short SHOE window, large
-  // accelerations, vertical motion allowed.
+  // Foot-mounted: the ZUPT-aided INS (zupt_ins.hpp) with the SHOE detector (Skog et al.) on
+  // each stance phase; vertical motion free (stairs). T is in units of the white noise measured
+  // on the first still run of 400 samples; the given sigmas are pyshoe's, used until then.
   DeadReckoningProfile foot{"foot-mounted",
-                            "IMU on a shoe: SHOE detector on each stance phase, no |a| limit, "
-                            "vertical motion allowed",
+                            "IMU on a shoe: error-state INS with ZUPT, zero-rate updates and "
+                            "heading drift reduction; SHOE detector in units of the measured "
+                            "noise; vertical motion allowed",
                             {}};
+  foot.params.navigator = Navigator::kZuptIns;
   foot.params.zupt_mode = ZuptMode::kDetector;
   foot.params.detector.type = DetectorType::kGlrtShoe;
-  foot.params.detector.window_samples = 5;
+  foot.params.detector.window_samples = 10;
   foot.params.detector.sigma_acc_m_s2 = 0.01;
   foot.params.detector.sigma_gyro_rad_s = 0.1 * kDegToRad;
-  foot.params.detector.threshold = 3.0e5;
+  // Chosen on the two real foot-mounted loops (400 Hz NGIMU; docs/dead_reckoning.md): the
+  // closures stay within their goals from 1.75e4 to 3e4.
+  foot.params.detector.threshold = 2.5e4;
+  foot.params.detector.noise_source = NoiseSource::kFirstStillWindow;
+  foot.params.detector.noise_window_samples = 400;
   foot.params.constrain_vertical = false;
   foot.params.acc_limit_mode = AccLimitMode::kOff;
   foot.params.max_acc_m_s2 = 100.0;

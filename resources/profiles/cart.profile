@@ -2,6 +2,9 @@
 name = cart
 description = wheeled cart rolling at steady speed: kinematic rules off, 1 s moving-variance detector, |a| <= 2 m/s^2
 
+# article (the article's DR on the AHRS attitude) | zupt_ins (foot-mounted INS)
+navigator = article
+
 # a_n0 of eq. 14: estimate_at_start | earth_enu | earth_ned | external
 initial_specific_force = estimate_at_start
 
@@ -38,7 +41,7 @@ vel_unchanged_duration_s = 2
 # 'unchanged' band of v_n, m/s
 vel_unchanged_threshold_m_s = 0.01
 
-# acc_moving_variance | acc_magnitude | angular_rate_energy | glrt_shoe
+# acc_moving_variance (AMVD) | acc_magnitude | angular_rate_energy (ARED) | glrt_shoe (SHOE) | mbgtd
 detector_type = acc_moving_variance
 
 # detector window W, samples
@@ -55,6 +58,51 @@ detector_threshold = 3
 
 # g used by acc_magnitude and glrt_shoe, m/s^2
 detector_gravity_m_s2 = 0
+
+# given (the sigmas above) | first_still_window (measured on the first still run)
+detector_noise_source = given
+
+# still run the noise is measured on, samples
+detector_noise_window_samples = 400
+
+# measure the noise again on every later still run
+detector_adaptive_noise = false
+
+# zupt_ins: accelerometer white noise, m/s^2/sqrt(Hz)
+ins_acc_noise_m_s2_rt_hz = 0.035
+
+# zupt_ins: gyro white noise, rad/s/sqrt(Hz)
+ins_gyro_noise_rad_s_rt_hz = 0.0006108652381980154
+
+# zupt_ins: accelerometer bias 1-sigma at alignment
+ins_initial_acc_bias_sigma_m_s2 = 0.05
+
+# zupt_ins: gyro bias 1-sigma at alignment, rad/s
+ins_initial_gyro_bias_sigma_rad_s = 0.008726646259971648
+
+# zupt_ins: ZUPT velocity noise, m/s
+ins_zupt_velocity_sigma_m_s = 0.01
+
+# zupt_ins: zero angular rate update when the gyro is at rest
+ins_zero_rate_update = true
+
+# zupt_ins: rest if the rate energy is below (noise units)
+ins_zero_rate_max_energy = 25
+
+# zupt_ins: hold the heading over straight walking
+ins_heading_drift_reduction = true
+
+# zupt_ins: larger changes between stances are turns
+ins_hdr_max_heading_change_rad = 0.03490658503988659
+
+# zupt_ins: heading noise between stances, rad
+ins_hdr_heading_sigma_rad = 0.05235987755982989
+
+# zupt_ins: shortest still run trusted to align, s
+ins_alignment_min_duration_s = 0.05
+
+# zupt_ins: longest still window averaged, s
+ins_alignment_max_duration_s = 0.5
 
 # estimate and subtract the baseline shift of a_n
 baseline_cancellation = true

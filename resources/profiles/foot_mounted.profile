@@ -1,6 +1,9 @@
 # SINS Studio dead-reckoning profile (key = value; '#' starts a comment)
 name = foot-mounted
-description = IMU on a shoe: SHOE detector on each stance phase, no |a| limit, vertical motion allowed
+description = IMU on a shoe: error-state INS with ZUPT, zero-rate updates and heading drift reduction; SHOE detector in units of the measured noise; vertical motion allowed
+
+# article (the article's DR on the AHRS attitude) | zupt_ins (foot-mounted INS)
+navigator = zupt_ins
 
 # a_n0 of eq. 14: estimate_at_start | earth_enu | earth_ned | external
 initial_specific_force = estimate_at_start
@@ -38,11 +41,11 @@ vel_unchanged_duration_s = 2
 # 'unchanged' band of v_n, m/s
 vel_unchanged_threshold_m_s = 0.01
 
-# acc_moving_variance | acc_magnitude | angular_rate_energy | glrt_shoe
+# acc_moving_variance (AMVD) | acc_magnitude | angular_rate_energy (ARED) | glrt_shoe (SHOE) | mbgtd
 detector_type = glrt_shoe
 
 # detector window W, samples
-detector_window_samples = 5
+detector_window_samples = 10
 
 # accelerometer noise std for T, m/s^2
 detector_sigma_acc_m_s2 = 0.01
@@ -51,10 +54,55 @@ detector_sigma_acc_m_s2 = 0.01
 detector_sigma_gyro_rad_s = 0.0017453292519943296
 
 # gamma: stationary if T < gamma
-detector_threshold = 3e+05
+detector_threshold = 25000
 
 # g used by acc_magnitude and glrt_shoe, m/s^2
 detector_gravity_m_s2 = 0
+
+# given (the sigmas above) | first_still_window (measured on the first still run)
+detector_noise_source = first_still_window
+
+# still run the noise is measured on, samples
+detector_noise_window_samples = 400
+
+# measure the noise again on every later still run
+detector_adaptive_noise = false
+
+# zupt_ins: accelerometer white noise, m/s^2/sqrt(Hz)
+ins_acc_noise_m_s2_rt_hz = 0.035
+
+# zupt_ins: gyro white noise, rad/s/sqrt(Hz)
+ins_gyro_noise_rad_s_rt_hz = 0.0006108652381980154
+
+# zupt_ins: accelerometer bias 1-sigma at alignment
+ins_initial_acc_bias_sigma_m_s2 = 0.05
+
+# zupt_ins: gyro bias 1-sigma at alignment, rad/s
+ins_initial_gyro_bias_sigma_rad_s = 0.008726646259971648
+
+# zupt_ins: ZUPT velocity noise, m/s
+ins_zupt_velocity_sigma_m_s = 0.01
+
+# zupt_ins: zero angular rate update when the gyro is at rest
+ins_zero_rate_update = true
+
+# zupt_ins: rest if the rate energy is below (noise units)
+ins_zero_rate_max_energy = 25
+
+# zupt_ins: hold the heading over straight walking
+ins_heading_drift_reduction = true
+
+# zupt_ins: larger changes between stances are turns
+ins_hdr_max_heading_change_rad = 0.03490658503988659
+
+# zupt_ins: heading noise between stances, rad
+ins_hdr_heading_sigma_rad = 0.05235987755982989
+
+# zupt_ins: shortest still run trusted to align, s
+ins_alignment_min_duration_s = 0.05
+
+# zupt_ins: longest still window averaged, s
+ins_alignment_max_duration_s = 0.5
 
 # estimate and subtract the baseline shift of a_n
 baseline_cancellation = false
