@@ -118,6 +118,46 @@ QJsonObject TrackStats::toJson() const {
   return o;
 }
 
+namespace {
+
+/// The foot-mounted navigator: when and how it aligned, and its update counters.
+QJsonObject zuptInsJson(const dr::ZuptIns& ins) {
+  const auto n = [](std::uint64_t v) { return static_cast<double>(v); };
+  const dr::ZuptInsAlignment& al = ins.state().alignment;
+  QJsonObject alignment;
+  alignment[QStringLiteral("aligned")] = al.done;
+  if (al.done) {
+    alignment[QStringLiteral("how")] = al.still_at_start
+                                           ? QStringLiteral("still from the start")
+                                           : QStringLiteral("first still window after motion");
+    alignment[QStringLiteral("t_s")] = al.t_s;
+    alignment[QStringLiteral("window_start_t_s")] = al.window_start_t_s;
+    alignment[QStringLiteral("window_samples")] = al.samples;
+    alignment[QStringLiteral("still_at_start")] = al.still_at_start;
+    alignment[QStringLiteral("skipped_s")] = al.skipped_s;
+    alignment[QStringLiteral("gravity_m_s2")] = al.gravity_m_s2;
+    alignment[QStringLiteral("gyro_bias_measured")] = al.gyro_bias_measured;
+  }
+  const dr::ZuptInsCounters& c = ins.state().counters;
+  const dr::ZeroVelocityDetector& d = ins.detector();
+  QJsonObject o;
+  o[QStringLiteral("alignment")] = alignment;
+  o[QStringLiteral("zupt_samples")] = n(c.zupt_samples);
+  o[QStringLiteral("zero_rate_samples")] = n(c.zaru_samples);
+  o[QStringLiteral("stances")] = n(c.stances);
+  o[QStringLiteral("heading_drift_updates")] = n(c.hdr_updates);
+  o[QStringLiteral("gaps")] = n(c.gaps);
+  o[QStringLiteral("rejected_samples")] = n(c.rejected_samples);
+  o[QStringLiteral("detector_sigma_acc_m_s2")] = d.sigmaAcc();
+  o[QStringLiteral("detector_sigma_gyro_rad_s")] = d.sigmaGyro();
+  o[QStringLiteral("detector_noise_measured")] = d.noiseMeasurements() > 0;
+  o[QStringLiteral("final_gyro_bias_rad_s")] = vec(ins.state().gyro_bias_rad_s);
+  o[QStringLiteral("final_acc_bias_m_s2")] = vec(ins.state().acc_bias_m_s2);
+  return o;
+}
+
+}  // namespace
+
 QJsonObject pipelineCountersJson(const pipeline::FusionPipeline& p) {
   const auto& c = p.counters();
   const auto& a = p.ahrs().counters();
@@ -144,6 +184,8 @@ QJsonObject pipelineCountersJson(const pipeline::FusionPipeline& p) {
   o[QStringLiteral("mag_stale")] = n(a.mag_stale);
   o[QStringLiteral("rest_samples")] = n(a.rest_samples);
   o[QStringLiteral("rest_bias_rejected")] = n(a.rest_bias_rejected);
+  if (p.usesZuptIns())
+    o[QStringLiteral("zupt_ins")] = zuptInsJson(p.zuptIns());
   return o;
 }
 

@@ -46,7 +46,10 @@ bool sameAhrsParams(const ahrs::AhrsParams& a, const ahrs::AhrsParams& b) {
 }  // namespace
 
 FusionPipeline::FusionPipeline(const PipelineParams& params)
-    : params_(params), ahrs_(effectiveAhrsParams(params)), dr_(effectiveDrParams(params)) {}
+    : params_(params),
+      ahrs_(effectiveAhrsParams(params)),
+      dr_(effectiveDrParams(params)),
+      ins_(params.dr) {}
 
 ahrs::AhrsParams FusionPipeline::effectiveAhrsParams(const PipelineParams& p) {
   ahrs::AhrsParams a = p.ahrs;
@@ -132,7 +135,11 @@ FusionSample FusionPipeline::processImu(const ImuSample& imu) {
     ++counters_.imu_rejected;
     out.dr = last_dr_;
     out.dr.t_s = imu.t_s;
-    out.dr_active = dr_started_;
+    out.dr_active = drActive();
+    return out;
+  }
+  if (usesZuptIns()) {
+    updateZuptIns(imu, out);
     return out;
   }
   if (out.ahrs.aligned && !dr_started_)
@@ -142,15 +149,27 @@ FusionSample FusionPipeline::processImu(const ImuSample& imu) {
     return out;
   const Eigen::Vector3d gyro_rad_s = imu.gyro_body_rad_s - out.ahrs.gyro_bias_rad_s;
   out.dr = dr_.update(imu.t_s, out.ahrs.C_nav_body, imu.acc_body_m_s2, gyro_rad_s);
-  if (out.dr.status != dr::InputStatus::kOk) {
-    ++counters_.dr_rejected;
-  } else {
-    ++counters_.dr_samples;
-    if (out.dr.zupt)
-      ++counters_.zupt_samples;
-    last_dr_ = out.dr;
-  }
+  countDr(out.dr);
   return out;
+}
+
+void FusionPipeline::updateZuptIns(const ImuSample& imu, FusionSample& out) {
+  // The raw IMU: the INS estimates its own biases and attitude.
+  out.dr = ins_.update(imu.t_s, imu.acc_body_m_s2, imu.gyro_body_rad_s);
+  out.dr_active = ins_.aligned();
+  if (out.dr_active)
+    countDr(out.dr);
+}
+
+void FusionPipeline::countDr(const dr::DeadReckoningOutput& dr) {
+  if (dr.status != dr::InputStatus::kOk) {
+    ++counters_.dr_rejected;
+    return;
+  }
+  ++counters_.dr_samples;
+  if (dr.zupt)
+    ++counters_.zupt_samples;
+  last_dr_ = dr;
 }
 
 void FusionPipeline::processMag(const MagSample& raw_mag) {
@@ -170,11 +189,13 @@ void FusionPipeline::setParams(const PipelineParams& params) {
   if (ahrs_changed) {
     ahrs_ = ahrs::Ahrs(effectiveAhrsParams(params_));
     dr_ = dr::DeadReckoning(effectiveDrParams(params_));
+    ins_ = dr::ZuptIns(params_.dr);
     dr_started_ = false;
     last_dr_ = {};
     ++counters_.reinitialisations;
   } else if (dr_changed) {
     dr_ = dr::DeadReckoning(effectiveDrParams(params_));
+    ins_ = dr::ZuptIns(params_.dr);  // aligns again at the next still window
     last_dr_ = {};
     if (dr_started_)
       dr_.setInitialSpecificForce(acc_nav0_m_s2_, C_ref_nav_body_);
@@ -184,12 +205,14 @@ void FusionPipeline::setParams(const PipelineParams& params) {
 void FusionPipeline::reinitialise() {
   ahrs_.reset();
   dr_.reset();
+  ins_.reset();
   dr_started_ = false;
   last_dr_ = {};
   ++counters_.reinitialisations;
 }
 
 void FusionPipeline::resetTrack() {
+  ins_.resetTrack();
   dr_.reset();
   last_dr_ = {};
   if (dr_started_)

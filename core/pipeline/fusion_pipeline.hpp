@@ -11,6 +11,10 @@
 // while the DR says the body is being pushed on a level platform, the AHRS does not take the
 // accelerometer as its gravity reference (see suspend_acc_while_moving).
 //
+// Foot-mounted profile (dr.navigator = kZuptIns): the IMU samples go to the ZUPT-aided INS
+// instead, which aligns itself at the first still window and keeps its own attitude; the AHRS
+// runs beside it unchanged (its attitude is what the track shows) and is never suspended.
+//
 // Plain C++ (core), no Qt; no exceptions for bad input: bad samples are counted and skipped.
 #include <cstdint>
 #include <optional>
@@ -18,6 +22,7 @@
 #include "core/ahrs/ahrs.hpp"
 #include "core/calib/mag_calibration.hpp"
 #include "core/dr/dead_reckoning.hpp"
+#include "core/dr/zupt_ins.hpp"
 #include "core/types/samples.hpp"
 
 namespace sins::pipeline {
@@ -114,13 +119,19 @@ class FusionPipeline {
   const PipelineCounters& counters() const { return counters_; }
   const ahrs::Ahrs& ahrs() const { return ahrs_; }
   const dr::DeadReckoning& deadReckoning() const { return dr_; }
-  /// True once the DR has its a_n0 (the AHRS is aligned).
-  bool drActive() const { return dr_started_; }
+  /// The foot-mounted navigator (used when params().dr.navigator is kZuptIns).
+  const dr::ZuptIns& zuptIns() const { return ins_; }
+  bool usesZuptIns() const { return params_.dr.navigator == dr::Navigator::kZuptIns; }
+  /// True once the DR has its a_n0 (the AHRS is aligned), or the ZUPT INS is aligned.
+  bool drActive() const { return usesZuptIns() ? ins_.aligned() : dr_started_; }
 
  private:
   static ahrs::AhrsParams effectiveAhrsParams(const PipelineParams& p);
   static dr::DeadReckoningParams effectiveDrParams(const PipelineParams& p);
   void startDr(const ahrs::AhrsOutput& aligned_output);
+  /// The track of this sample from the ZUPT INS (foot-mounted profile).
+  void updateZuptIns(const ImuSample& imu, FusionSample& out);
+  void countDr(const dr::DeadReckoningOutput& dr);
   /// Updates the level-platform test with the previous attitude and this gyro sample; true
   /// once it has held for the hold-off.
   bool onLevelPlatform(const ImuSample& imu);
@@ -130,6 +141,7 @@ class FusionPipeline {
   PipelineParams params_;
   ahrs::Ahrs ahrs_;
   dr::DeadReckoning dr_;
+  dr::ZuptIns ins_;
   bool dr_started_ = false;
   Eigen::Vector3d acc_nav0_m_s2_ = Eigen::Vector3d::Zero();  ///< a_n0 given to the DR
   Eigen::Matrix3d C_ref_nav_body_ = Eigen::Matrix3d::Identity();
