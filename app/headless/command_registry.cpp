@@ -5,9 +5,11 @@
 #include "app/headless/calibrate_command.hpp"
 #include "app/headless/characterize_command.hpp"
 #include "app/headless/demo_command.hpp"
+#include "app/headless/evaluate_command.hpp"
 #include "app/headless/fuse_command.hpp"
 #include "app/headless/headless.hpp"
 #include "app/headless/monitor_command.hpp"
+#include "app/headless/upload_command.hpp"
 #include "sins/version.hpp"
 
 namespace sins::headless {
@@ -30,8 +32,14 @@ const std::vector<Command>& commands() {
        QStringLiteral("magnetometer calibration from a recording (JSON, C header, INI)"),
        runCalibrate},
       {QStringLiteral("fuse"), QStringLiteral("AHRS + dead reckoning over a recording"), runFuse},
+      {QStringLiteral("evaluate"),
+       QStringLiteral("orientation error of a track against a reference (motion capture)"),
+       runEvaluate},
       {QStringLiteral("monitor"),
        QStringLiteral("live statistics and attitude from a serial port; records"), runMonitor},
+      {QStringLiteral("upload"),
+       QStringLiteral("send a calibration file to the device (read back), or MotionCal's packet"),
+       runUpload},
       {QStringLiteral("characterize"),
        QStringLiteral("IMU noise, Allan deviation and tuning from a static capture"),
        runCharacterize},

@@ -19,6 +19,7 @@
 #include "core/sim/simulator.hpp"
 #include "gui_test_support.hpp"
 #include "io/calib/mag_calibration_file.hpp"
+#include "save_faults_support.hpp"
 #include "ui/calib/calibration_session.hpp"
 #include "ui/calib/calibration_wizard.hpp"
 #include "ui/calib/capture_page.hpp"
@@ -177,7 +178,8 @@ class CalibSessionTest : public QObject {
     QVERIFY(wizard.resultsPage()->isComplete());
     QVERIFY(wizard.resultsPage()->summaryText().contains(QStringLiteral("accepted")));
     QTableWidget* table = wizard.resultsPage()->checksTable();
-    QCOMPARE(table->rowCount(), 5);
+    QVERIFY2(session.boardCheck().measured, session.boardCheck().note.c_str());
+    QCOMPARE(table->rowCount(), 6);  // five fit checks and the axis map
     for (int row = 0; row < table->rowCount(); ++row)
       QCOMPARE(table->item(row, 3)->text(), QStringLiteral("PASS"));
     const auto& cal = session.result()->calibration;
@@ -210,6 +212,19 @@ class CalibSessionTest : public QObject {
     wizard.exportPage()->requestExport(CalibrationExportFormat::kCHeader, dir.filePath("cal.h"));
     wizard.exportPage()->requestExport(CalibrationExportFormat::kIni, dir.filePath("cal.ini"));
     QVERIFY(QFile::exists(dir.filePath("cal.h")) && QFile::exists(dir.filePath("cal.ini")));
+    // A save that cannot be done: the error dialog with the reason, the previous file kept.
+    for (const auto& [format, name] : {std::pair{CalibrationExportFormat::kJson, "fault.json"},
+                                       std::pair{CalibrationExportFormat::kCHeader, "fault.h"},
+                                       std::pair{CalibrationExportFormat::kIni, "fault.ini"}}) {
+      test::checkSaveFaults(
+          [&, format = format](const QString& path) {
+            wizard.exportPage()->requestExport(format, path);
+            return wizard.exportPage()->statusText().contains(QStringLiteral("Saved "));
+          },
+          QString::fromLatin1(name));
+      if (QTest::currentTestFailed())
+        return;
+    }
     QSignalSpy apply_spy(&session, &CalibrationSession::applyCalibrationRequested);
     QSignalSpy upload_spy(&session, &CalibrationSession::uploadCalibrationRequested);
     emit wizard.applyRequested();
@@ -245,6 +260,9 @@ class CalibSessionTest : public QObject {
     QVERIFY(std::abs(a.metrics.gaps_percent - b.metrics.gaps_percent) < 1e-9);
     QVERIFY(std::abs(a.metrics.wobble_percent - b.metrics.wobble_percent) < 1e-9);
     QVERIFY(std::abs(a.metrics.dip_angle_mean_deg - b.metrics.dip_angle_mean_deg) < 1e-9);
+    QVERIFY((a.calibration.alignment_body - b.calibration.alignment_body).cwiseAbs().maxCoeff() <
+            1e-9);
+    QVERIFY(a.calibration.alignment_body != Eigen::Matrix3d::Identity());
   }
 
   void oneAxisSpinIsRejectedAndExportsNothing() {

@@ -50,6 +50,10 @@ class CharacterisationView : public QWidget {
   /// Writes the noise JSON (same content as `characterize --out`) / the tuning file.
   bool exportJson(const QString& path, QString* error) const;
   bool exportTuning(const QString& path, QString* error) const;
+  /// What the export buttons do once a path is chosen: export, then the status line and, when
+  /// not saved, the error dialog with the reason.
+  void exportJsonTo(const QString& path);
+  void exportTuningTo(const QString& path);
 
  public slots:
   void onSamples(const sins::io::SampleBatch& batch);
@@ -75,6 +79,8 @@ class CharacterisationView : public QWidget {
   void updateCaptureStatus();
   void showResult(const analysis::Characterization& c);
   void setStatus(const QString& text);
+  /// Status line and, when not saved, the error dialog with the reason.
+  void reportSave(const QString& path, bool saved, const QString& error);
 
   bool capturing_ = false;
   std::vector<ImuSample> samples_;
