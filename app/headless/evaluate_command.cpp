@@ -1,6 +1,7 @@
 // `sins-studio --headless evaluate`: the orientation error of a track (from `fuse`) against a
 // reference orientation (motion capture), with the BROAD benchmark's metric
-// (core/analysis/orientation_error.hpp): RMSE over the moving samples, per phase, and over time.
+// (core/analysis/orientation_error.hpp): RMSE over the moving samples, per phase, and over time;
+// and its position error (evaluate_track.hpp): closure, RMSE against reference positions.
 #include "app/headless/evaluate_command.hpp"
 
 #include <QFileInfo>
@@ -11,8 +12,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "app/headless/command_support.hpp"
+#include "app/headless/evaluate_track.hpp"
 #include "app/headless/headless.hpp"
 #include "core/analysis/orientation_error.hpp"
 #include "core/analysis/orientation_error_svg.hpp"
@@ -92,61 +96,32 @@ QString line(const char* label, const analysis::OrientationRmse& r) {
       .arg(r.samples);
 }
 
-}  // namespace
+/// The orientation part (with --truth): fills the summary's top-level figures and the text.
+struct OrientationPart {
+  analysis::OrientationEvaluation e;
+  std::vector<double> t_s;
+  QString text;
+};
 
-int runEvaluate(const QStringList& args) {
-  QCommandLineParser parser;
-  parser.setApplicationDescription(QStringLiteral(
-      "Orientation accuracy of a track against a reference (motion capture), with the BROAD\n"
-      "benchmark's metric: e = q_est * conj(q_ref); total = 2 acos|e_w|, heading = 2 "
-      "atan|e_z/e_w|,\n"
-      "inclination = 2 acos sqrt(e_w^2 + e_z^2); RMSE over the samples the reference marks as\n"
-      "moving (all samples if it has no 'movement' column). Both files: CSV with a header and the\n"
-      "columns t,qw,qx,qy,qz (body -> the same navigation frame, e.g. fuse --frame enu).\n"
-      "Exit codes: 0 done, 1 error."));
-  const QCommandLineOption track(QStringLiteral("track"),
-                                 QStringLiteral("Track CSV (from fuse --track)."),
-                                 QStringLiteral("track.csv"));
-  const QCommandLineOption truth(
-      QStringLiteral("truth"),
-      QStringLiteral("Reference CSV: t,qw,qx,qy,qz[,movement]; nan where there is none."),
-      QStringLiteral("truth.csv"));
-  const QCommandLineOption summary(QStringLiteral("summary"),
-                                   QStringLiteral("Write the figures as JSON."),
-                                   QStringLiteral("out.json"));
-  const QCommandLineOption plot(QStringLiteral("plot"),
-                                QStringLiteral("Write the error over time as SVG."),
-                                QStringLiteral("error.svg"));
-  parser.addOptions({track, truth, summary, plot});
-  if (const auto code = parseCommandLine(
-          parser, args, kCommand,
-          QStringLiteral("--track FILE --truth FILE [--summary FILE.json] [--plot FILE.svg]")))
-    return *code;
-  if (!parser.isSet(track) || !parser.isSet(truth))
-    return fail(kCommand, QStringLiteral("--track and --truth are required (see --help)"));
-  if (parser.isSet(plot) && QFileInfo(parser.value(plot)).suffix().toLower() != "svg")
-    return fail(kCommand,
-                QStringLiteral("--plot must name an .svg file, got '%1'").arg(parser.value(plot)));
-
-  const io::OrientationCsvRead est = io::readOrientationCsv(parser.value(track).toStdString());
+std::optional<QString> evaluateOrientationPart(const QString& track_path, const QString& truth_path,
+                                               QJsonObject& o, OrientationPart& part) {
+  const io::OrientationCsvRead est = io::readOrientationCsv(track_path.toStdString());
   if (!est.ok)
-    return fail(kCommand, est.error);
-  const io::OrientationCsvRead ref = io::readOrientationCsv(parser.value(truth).toStdString());
+    return QString::fromStdString(est.error);
+  const io::OrientationCsvRead ref = io::readOrientationCsv(truth_path.toStdString());
   if (!ref.ok)
-    return fail(kCommand, ref.error);
+    return QString::fromStdString(ref.error);
   const Pairing pairing = pairByTime(est.rows, ref.rows);
   const analysis::OrientationEvaluation e = analysis::evaluateOrientation(pairing.pairs, true);
   if (e.moving.samples == 0)
-    return fail(kCommand,
-                QStringLiteral("no moving sample of the track has a reference (%1 track rows, %2 "
-                               "without a reference row at their time, %3 without attitude)")
-                    .arg(est.rows.size())
-                    .arg(pairing.track_unmatched)
-                    .arg(pairing.track_not_aligned));
+    return QStringLiteral(
+               "no moving sample of the track has a reference (%1 track rows, %2 "
+               "without a reference row at their time, %3 without attitude)")
+        .arg(est.rows.size())
+        .arg(pairing.track_unmatched)
+        .arg(pairing.track_not_aligned);
 
-  QJsonObject o;
-  o[QStringLiteral("track")] = parser.value(track);
-  o[QStringLiteral("truth")] = parser.value(truth);
+  o[QStringLiteral("truth")] = truth_path;
   o[QStringLiteral("metric")] = QStringLiteral("BROAD (Laidig et al. 2021)");
   o[QStringLiteral("moving")] = rmseJson(e.moving);
   o[QStringLiteral("still")] = rmseJson(e.still);
@@ -172,6 +147,100 @@ int runEvaluate(const QStringList& args) {
   }
   o[QStringLiteral("phases")] = phases;
 
+  QString& out = part.text;
+  out += line("moving", e.moving) + line("still", e.still) + line("all", e.all);
+  out += QStringLiteral("  phases:\n");
+  for (const auto& ph : e.phases)
+    out += QStringLiteral("    %1-%2 s %3: total %4, heading %5, inclination %6 deg\n")
+               .arg(ph.t_start_s, 0, 'f', 2)
+               .arg(ph.t_end_s, 0, 'f', 2)
+               .arg(ph.moving ? QStringLiteral("moving") : QStringLiteral("still "))
+               .arg(ph.rmse.total_rad * kRadToDeg, 0, 'f', 2)
+               .arg(ph.rmse.heading_rad * kRadToDeg, 0, 'f', 2)
+               .arg(ph.rmse.inclination_rad * kRadToDeg, 0, 'f', 2);
+  if (pairing.track_unmatched + est.bad_rows + ref.bad_rows > 0)
+    out += QStringLiteral(
+               "  note: %1 track rows without a reference row, %2 + %3 malformed rows "
+               "skipped (first on lines %4 / %5)\n")
+               .arg(pairing.track_unmatched)
+               .arg(est.bad_rows)
+               .arg(ref.bad_rows)
+               .arg(est.first_bad_line)
+               .arg(ref.first_bad_line);
+  part.e = e;
+  part.t_s = pairing.t_s;
+  return std::nullopt;
+}
+
+}  // namespace
+
+int runEvaluate(const QStringList& args) {
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral(
+      "Accuracy of a track (from fuse) against references.\n"
+      "Orientation (--truth), with the BROAD benchmark's metric: e = q_est * conj(q_ref); total =\n"
+      "2 acos|e_w|, heading = 2 atan|e_z/e_w|, inclination = 2 acos sqrt(e_w^2 + e_z^2); RMSE "
+      "over\n"
+      "the samples the reference marks as moving (all samples if it has no 'movement' column).\n"
+      "Both files: CSV with a header and the columns t,qw,qx,qy,qz (body -> the same navigation\n"
+      "frame, e.g. fuse --frame enu).\n"
+      "Position: always the closure (last position against the first, the error of a closed\n"
+      "loop; rows before the dead reckoning started left out); with --positions the RMSE against\n"
+      "a reference position file (t,px,py[,pz], m) after the least-squares 2-D rigid alignment\n"
+      "(rotation about the vertical and translation: a DR frame's heading and origin are its\n"
+      "own), the track interpolated at the reference times.\n"
+      "Exit codes: 0 done, 1 error."));
+  const QCommandLineOption track(QStringLiteral("track"),
+                                 QStringLiteral("Track CSV (from fuse --out)."),
+                                 QStringLiteral("track.csv"));
+  const QCommandLineOption truth(
+      QStringLiteral("truth"),
+      QStringLiteral("Reference orientation CSV: t,qw,qx,qy,qz[,movement]; nan where there is "
+                     "none."),
+      QStringLiteral("truth.csv"));
+  const QCommandLineOption positions(QStringLiteral("positions"),
+                                     QStringLiteral("Reference position CSV: t,px,py[,pz], m."),
+                                     QStringLiteral("positions.csv"));
+  const QCommandLineOption summary(QStringLiteral("summary"),
+                                   QStringLiteral("Write the figures as JSON."),
+                                   QStringLiteral("out.json"));
+  const QCommandLineOption plot(QStringLiteral("plot"),
+                                QStringLiteral("Write the orientation error over time as SVG "
+                                               "(needs --truth)."),
+                                QStringLiteral("error.svg"));
+  parser.addOptions({track, truth, positions, summary, plot});
+  if (const auto code = parseCommandLine(parser, args, kCommand,
+                                         QStringLiteral("--track FILE [--truth FILE] [--positions "
+                                                        "FILE] [--summary FILE.json] [--plot "
+                                                        "FILE.svg]")))
+    return *code;
+  if (!parser.isSet(track))
+    return fail(kCommand, QStringLiteral("--track is required (see --help)"));
+  if (parser.isSet(plot) && !parser.isSet(truth))
+    return fail(kCommand, QStringLiteral("--plot needs --truth (it plots the orientation error)"));
+  if (parser.isSet(plot) && QFileInfo(parser.value(plot)).suffix().toLower() != "svg")
+    return fail(kCommand,
+                QStringLiteral("--plot must name an .svg file, got '%1'").arg(parser.value(plot)));
+
+  QJsonObject o;
+  o[QStringLiteral("track")] = parser.value(track);
+  OrientationPart orientation;
+  if (parser.isSet(truth))
+    if (const auto err =
+            evaluateOrientationPart(parser.value(track), parser.value(truth), o, orientation))
+      return fail(kCommand, *err);
+  // A track without positions (px, py) is fine when only its orientation is asked for.
+  const TrackPositionEvaluation pos = evaluateTrackPositions(
+      parser.value(track), parser.isSet(positions) ? parser.value(positions) : QString());
+  if (!pos.ok && (parser.isSet(positions) || !parser.isSet(truth)))
+    return fail(kCommand, pos.error);
+  if (pos.ok) {
+    QJsonObject p = pos.json;
+    if (parser.isSet(positions))
+      p[QStringLiteral("reference_file")] = parser.value(positions);
+    o[QStringLiteral("position")] = p;
+  }
+
   io::OutputTransaction files;  // all or nothing (docs/headless.md)
   if (parser.isSet(summary)) {
     const QByteArray json = QJsonDocument(o).toJson(QJsonDocument::Indented);
@@ -181,32 +250,21 @@ int runEvaluate(const QStringList& args) {
     const std::string title =
         "Orientation error: " + QFileInfo(parser.value(track)).fileName().toStdString() +
         " against " + QFileInfo(parser.value(truth)).fileName().toStdString();
-    files.add(parser.value(plot)).write(analysis::orientationErrorSvg(e, pairing.t_s, title));
+    files.add(parser.value(plot))
+        .write(analysis::orientationErrorSvg(orientation.e, orientation.t_s, title));
   }
   if (!files.commit())
     return fail(kCommand, files.error());
 
   QTextStream out(stdout);
-  out << "evaluate: " << parser.value(track) << " against " << parser.value(truth) << "\n";
-  out << line("moving", e.moving) << line("still", e.still) << line("all", e.all);
-  out << QStringLiteral("  phases:\n");
-  for (const auto& ph : e.phases)
-    out << QStringLiteral("    %1-%2 s %3: total %4, heading %5, inclination %6 deg\n")
-               .arg(ph.t_start_s, 0, 'f', 2)
-               .arg(ph.t_end_s, 0, 'f', 2)
-               .arg(ph.moving ? QStringLiteral("moving") : QStringLiteral("still "))
-               .arg(ph.rmse.total_rad * kRadToDeg, 0, 'f', 2)
-               .arg(ph.rmse.heading_rad * kRadToDeg, 0, 'f', 2)
-               .arg(ph.rmse.inclination_rad * kRadToDeg, 0, 'f', 2);
-  if (pairing.track_unmatched + est.bad_rows + ref.bad_rows > 0)
-    out << QStringLiteral(
-               "  note: %1 track rows without a reference row, %2 + %3 malformed rows "
-               "skipped (first on lines %4 / %5)\n")
-               .arg(pairing.track_unmatched)
-               .arg(est.bad_rows)
-               .arg(ref.bad_rows)
-               .arg(est.first_bad_line)
-               .arg(ref.first_bad_line);
+  out << "evaluate: " << parser.value(track);
+  if (parser.isSet(truth))
+    out << " against " << parser.value(truth);
+  if (parser.isSet(positions))
+    out << (parser.isSet(truth) ? " and " : " against ") << parser.value(positions);
+  out << "\n" << orientation.text;
+  if (pos.ok)
+    out << pos.text;
   return kExitOk;
 }
 

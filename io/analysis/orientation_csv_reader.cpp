@@ -2,42 +2,12 @@
 
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <string_view>
 
+#include "io/analysis/csv_cells.hpp"
+
 namespace sins::io {
-namespace {
-
-std::vector<std::string_view> splitCells(std::string_view line) {
-  std::vector<std::string_view> cells;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    std::string_view cell =
-        line.substr(start, comma == std::string_view::npos ? line.npos : comma - start);
-    while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' '))
-      cell.remove_suffix(1);
-    while (!cell.empty() && cell.front() == ' ')
-      cell.remove_prefix(1);
-    cells.push_back(cell);
-    if (comma == std::string_view::npos)
-      return cells;
-    start = comma + 1;
-  }
-}
-
-/// Parses a number; "nan" (any case) is NaN. False if the cell is not a number.
-bool parseNumber(std::string_view cell, double* value) {
-  if (cell.empty())
-    return false;
-  const std::string text(cell);
-  char* end = nullptr;
-  *value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size();
-}
-
-}  // namespace
 
 OrientationCsvRead readOrientationCsv(const std::string& path) {
   OrientationCsvRead r;
@@ -51,7 +21,7 @@ OrientationCsvRead readOrientationCsv(const std::string& path) {
     r.error = path + ": empty file (a header row t,qw,qx,qy,qz is needed)";
     return r;
   }
-  const auto header = splitCells(line);
+  const auto header = splitCsvCells(line);
   constexpr std::array<std::string_view, 5> kNames{"t", "qw", "qx", "qy", "qz"};
   std::array<std::size_t, 5> col{};
   for (std::size_t k = 0; k < kNames.size(); ++k) {
@@ -80,14 +50,14 @@ OrientationCsvRead readOrientationCsv(const std::string& path) {
     ++line_no;
     if (line.empty() || line == "\r")
       continue;
-    const auto cells = splitCells(line);
+    const auto cells = splitCsvCells(line);
     std::array<double, 5> v{};
     bool parsed = true;
     for (std::size_t k = 0; k < col.size() && parsed; ++k)
-      parsed = col[k] < cells.size() && parseNumber(cells[col[k]], &v[k]);
+      parsed = col[k] < cells.size() && parseCsvNumber(cells[col[k]], &v[k]);
     double movement = 1.0;
     if (parsed && r.has_movement)
-      parsed = movement_col < cells.size() && parseNumber(cells[movement_col], &movement);
+      parsed = movement_col < cells.size() && parseCsvNumber(cells[movement_col], &movement);
     if (!parsed || !std::isfinite(v[0]) || (!r.rows.empty() && v[0] <= r.rows.back().t_s)) {
       bad();
       continue;

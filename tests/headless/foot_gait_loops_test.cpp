@@ -6,7 +6,11 @@
 // stance. Skips without ../shared.
 #include <gtest/gtest.h>
 
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QString>
+#include <QTemporaryDir>
 
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +18,7 @@
 #include <vector>
 
 #include "app/headless/fuse_options.hpp"
+#include "app/headless/headless.hpp"
 #include "app/headless/sensor_input.hpp"
 #include "core/analysis/track_error.hpp"
 #include "core/pipeline/fusion_pipeline.hpp"
@@ -119,6 +124,31 @@ TEST_P(FootGaitLoops, CutInTheFirstStepAlignsAtTheFirstStanceAndCloses) {
       w.file, w.cut_t_s, cut.alignment.t_s, cut.alignment.window_start_t_s, cut.alignment.samples,
       closure_m);
   EXPECT_LE(closure_m, w.cut_limit_m);
+}
+
+QJsonObject readJson(const QString& path) {
+  QFile f(path);
+  EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << path.toStdString();
+  return QJsonDocument::fromJson(f.readAll()).object();
+}
+
+// The same through the commands a user runs: `fuse --profile foot-mounted --no-mag` with its
+// defaults, then `evaluate --track`; the closure in evaluate's summary, the alignment in fuse's.
+TEST_P(FootGaitLoops, FuseThenEvaluateReportTheClosureAndTheAlignment) {
+  const Walk& w = GetParam();
+  QTemporaryDir dir;
+  const QString track = dir.filePath(QStringLiteral("track.csv"));
+  const QString fused = dir.filePath(QStringLiteral("fuse.json"));
+  const QString evaluated = dir.filePath(QStringLiteral("evaluate.json"));
+  ASSERT_EQ(run({"fuse", "--profile", "foot-mounted", "--no-mag", "--quiet", "--input",
+                 QString::fromStdString(path_), "--out", track, "--summary", fused}),
+            kExitOk);
+  ASSERT_EQ(run({"evaluate", "--track", track, "--summary", evaluated}), kExitOk);
+  const QJsonObject closure = readJson(evaluated)["position"].toObject()["closure"].toObject();
+  EXPECT_LE(closure["horizontal_m"].toDouble(NAN), w.closure_limit_m);
+  const QJsonObject alignment =
+      readJson(fused)["pipeline"].toObject()["zupt_ins"].toObject()["alignment"].toObject();
+  EXPECT_EQ(alignment["how"].toString(), QStringLiteral("still from the start"));
 }
 
 INSTANTIATE_TEST_SUITE_P(
