@@ -176,6 +176,9 @@ int runFuse(const QStringList& args) {
     problems << QStringLiteral("the AHRS never aligned (no static period, or no valid samples)");
   if (stats.nonFiniteRows() > 0)
     problems << QStringLiteral("%1 track rows hold NaN/Inf").arg(stats.nonFiniteRows());
+  if (pipeline.usesZuptIns() && !pipeline.zuptIns().aligned())
+    problems << QStringLiteral(
+        "the foot-mounted navigator never aligned (no still window: no track)");
 
   if (summary_file) {
     QJsonObject s;
@@ -227,6 +230,22 @@ int runFuse(const QStringList& args) {
                                .arg(last.dr.pos_nav_m.y(), 0, 'f', 3)
                                .arg(last.dr.pos_nav_m.z(), 0, 'f', 3)
                                .arg(last.dr.distance_m, 0, 'f', 3);
+    if (pipeline.usesZuptIns()) {
+      const dr::ZuptInsAlignment& a = pipeline.zuptIns().state().alignment;
+      if (a.done)
+        QTextStream(stdout) << QStringLiteral(
+                                   "foot-mounted navigator aligned at %1 s on the still window "
+                                   "from %2 s (%3)\n")
+                                   .arg(a.t_s, 0, 'f', 3)
+                                   .arg(a.window_start_t_s, 0, 'f', 3)
+                                   .arg(a.still_at_start
+                                            ? QStringLiteral("still from the start")
+                                            : QStringLiteral("first still window after motion, "
+                                                             "%1 s skipped")
+                                                  .arg(a.skipped_s, 0, 'f', 2));
+      else
+        QTextStream(stdout) << "foot-mounted navigator never aligned: no still window found\n";
+    }
   }
   if (!problems.isEmpty()) {
     err << "sins-studio fuse: quality check failed: " << problems.join(QStringLiteral("; "))
