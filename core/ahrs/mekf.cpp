@@ -1,12 +1,50 @@
 #include "core/ahrs/mekf.hpp"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 
 namespace sins::ahrs {
 
 namespace {
+
+/// K = P H^T S^-1 for a small SPD S, through its Cholesky factor S = L L^T (fixed sizes, no
+/// heap; Eigen's LDLT takes its generic blocked path for a 3x6 right-hand side).
+template <int M>
+Eigen::Matrix<double, 6, M> kalmanGain(const Eigen::Matrix<double, 6, M>& PHt,
+                                       const Eigen::Matrix<double, M, M>& S) {
+  if constexpr (M == 1) {
+    return PHt / S(0, 0);  // scalar innovation: a division is the solve
+  } else {
+    Eigen::Matrix<double, M, M> L = Eigen::Matrix<double, M, M>::Zero();
+    for (int j = 0; j < M; ++j) {
+      double d = S(j, j);
+      for (int k = 0; k < j; ++k)
+        d -= L(j, k) * L(j, k);
+      L(j, j) = std::sqrt(std::max(d, 1e-300));
+      for (int i = j + 1; i < M; ++i) {
+        double v = S(i, j);
+        for (int k = 0; k < j; ++k)
+          v -= L(i, k) * L(j, k);
+        L(i, j) = v / L(j, j);
+      }
+    }
+    // K^T = S^-1 (P H^T)^T: forward then backward substitution, column by column.
+    Eigen::Matrix<double, M, 6> Kt = PHt.transpose();
+    for (int c = 0; c < 6; ++c) {
+      for (int i = 0; i < M; ++i) {
+        for (int k = 0; k < i; ++k)
+          Kt(i, c) -= L(i, k) * Kt(k, c);
+        Kt(i, c) /= L(i, i);
+      }
+      for (int i = M - 1; i >= 0; --i) {
+        for (int k = i + 1; k < M; ++k)
+          Kt(i, c) -= L(k, i) * Kt(k, c);
+        Kt(i, c) /= L(i, i);
+      }
+    }
+    return Kt.transpose();
+  }
+}
 
 template <int M>
 void applyUpdate(MekfState& s, const Eigen::Matrix<double, M, 6>& H,
@@ -15,17 +53,14 @@ void applyUpdate(MekfState& s, const Eigen::Matrix<double, M, 6>& H,
   using MatMM = Eigen::Matrix<double, M, M>;
   const Eigen::Matrix<double, 6, M> PHt = s.P * H.transpose();
   const MatMM S = H * PHt + R;
-  Eigen::Matrix<double, 6, M> K;
-  if constexpr (M == 1) {
-    K = PHt / S(0, 0);  // scalar innovation: a division is the solve
-  } else {
-    K = S.ldlt().solve(PHt.transpose()).transpose();
-  }
+  const Eigen::Matrix<double, 6, M> K = kalmanGain<M>(PHt, S);
   const Eigen::Matrix<double, 6, 1> dx = K * innovation;
   s.q_nav_body = (s.q_nav_body * quatFromRotationVector(dx.head<3>())).normalized();
   s.bias_rad_s += dx.tail<3>();
-  const Matrix6d IKH = Matrix6d::Identity() - K * H;
-  s.P = IKH * s.P * IKH.transpose() + K * R * K.transpose();  // Joseph form
+  // Joseph form (I - K H) P (I - K H)^T + K R K^T, expanded: P - K H P - (K H P)^T + K S K^T
+  // with H P = (P H^T)^T and S = H P H^T + R (the same for any K, at a third of the products).
+  const Matrix6d KHP = K * PHt.transpose();
+  s.P = s.P - KHP - KHP.transpose() + K * S * K.transpose();
   s.P = 0.5 * (s.P + s.P.transpose()).eval();
 }
 
