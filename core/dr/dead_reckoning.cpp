@@ -156,7 +156,7 @@ DeadReckoningOutput DeadReckoning::update(double t_s, const Quat& q_nav_body,
 
 DeadReckoningOutput DeadReckoning::update(double t_s, const Eigen::Matrix3d& C_nav_body,
                                           const Eigen::Vector3d& acc_body_m_s2,
-                                          const Eigen::Vector3d& gyro_body_rad_s) {
+                                          const Eigen::Vector3d& gyro_body_rad_s, bool at_rest) {
   DeadReckoningState& s = state_;
   DeadReckoningOutput out;
   out.t_s = t_s;
@@ -222,6 +222,9 @@ DeadReckoningOutput DeadReckoning::update(double t_s, const Eigen::Matrix3d& C_n
   }
   if (use_detector && detector_stationary) {
     rules |= kZuptDetector;
+  }
+  if (at_rest) {
+    rules |= kZuptCallerAtRest;
   }
 
   // Integrate.

@@ -25,6 +25,7 @@ enum ZuptRule : std::uint8_t {
   kZuptVelocityUnchanged = 1u << 1,      ///< v_n unchanged longer than vel_unchanged_duration_s
   kZuptDetector = 1u << 2,               ///< the Skog detector says stationary
   kZuptAligning = 1u << 3,               ///< still averaging a_n0 (or waiting for it)
+  kZuptCallerAtRest = 1u << 4,           ///< the caller says the body is at rest (update())
 };
 
 /// Verdict on one input sample. Rejected samples leave the state untouched (and are counted).
@@ -116,9 +117,11 @@ class DeadReckoning {
 
   /// One IMU sample: time (s), attitude C_b^n from the AHRS, body specific force (m/s^2) and
   /// body angular rate (rad/s, used only by the gyro-based detectors).
+  /// at_rest: the caller knows the body is at rest at this sample (a ZUPT whatever the rules).
   DeadReckoningOutput update(double t_s, const Eigen::Matrix3d& C_nav_body,
                              const Eigen::Vector3d& acc_body_m_s2,
-                             const Eigen::Vector3d& gyro_body_rad_s = Eigen::Vector3d::Zero());
+                             const Eigen::Vector3d& gyro_body_rad_s = Eigen::Vector3d::Zero(),
+                             bool at_rest = false);
   DeadReckoningOutput update(double t_s, const Quat& q_nav_body,
                              const Eigen::Vector3d& acc_body_m_s2,
                              const Eigen::Vector3d& gyro_body_rad_s = Eigen::Vector3d::Zero());

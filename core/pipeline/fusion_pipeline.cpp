@@ -38,6 +38,8 @@ void FusionPipeline::startDr(const ahrs::AhrsOutput& aligned_output) {
     dr_.assumeStillSince(aligned_output.t_s - params_.ahrs.alignment_duration_s);
   dr_started_ = true;
   level_ = false;  // the level-platform test starts at the next sample
+  on_platform_ = false;
+  noise_measured_ = params_.thresholds_from_measured_noise && s.aligned_at_rest;
   tilt_rate_lp_rad_s_ = 0.0;
   suspended_ = false;
   pushed_ = false;
@@ -83,11 +85,21 @@ bool FusionPipeline::onLevelPlatform(const ImuSample& imu) {
   return level && imu.t_s - level_since_s_ >= params_.platform_holdoff_s;
 }
 
+bool FusionPipeline::handledBodyAtRest() const {
+  // Off the platform the chair's rules do not apply (a hand does not glide at constant speed,
+  // and the 500 ms rule is late at every stop); the detector's statistic, in units of the noise
+  // measured during the alignment, tells a still body at once. On the platform a gliding chair
+  // would look still to it, so there the rules alone decide.
+  const double T = last_dr_.detector_statistic;
+  return params_.handled_rest_threshold > 0.0 && noise_measured_ && !on_platform_ &&
+         std::isfinite(T) && T < params_.handled_rest_threshold;
+}
+
 bool FusionPipeline::suspendAccelerometer(const ImuSample& imu) {
   if (!params_.suspend_acc_while_moving || params_.ahrs.mode != ahrs::AhrsMode::kMekf ||
       !dr_started_)
     return false;
-  const bool level = onLevelPlatform(imu);  // updated every sample, moving or not
+  const bool level = on_platform_;
   // Pushed: no ZUPT and a horizontal acceleration the accelerometer would take for tilt. A still
   // (or vibrating) body has none, so it keeps its gravity reference through a late ZUPT; a
   // steady-speed ride has none either, and there the accelerometer does see gravity alone.
@@ -137,6 +149,8 @@ FusionSample FusionPipeline::processImu(const ImuSample& imu) {
   ++counters_.imu_samples;
   FusionSample out;
   out.t_s = imu.t_s;
+  if (dr_started_ && !usesZuptIns())
+    on_platform_ = onLevelPlatform(imu);  // updated every sample, moving or not
   out.acc_suspended = suspendAccelerometer(imu);
   out.ahrs = ahrs_.updateImu(imu, out.acc_suspended);
   if (!out.ahrs.input_ok) {
@@ -161,7 +175,8 @@ FusionSample FusionPipeline::processImu(const ImuSample& imu) {
     return out;
   }
   const Eigen::Vector3d gyro_rad_s = imu.gyro_body_rad_s - out.ahrs.gyro_bias_rad_s;
-  out.dr = dr_.update(imu.t_s, out.ahrs.C_nav_body, imu.acc_body_m_s2, gyro_rad_s);
+  out.dr =
+      dr_.update(imu.t_s, out.ahrs.C_nav_body, imu.acc_body_m_s2, gyro_rad_s, handledBodyAtRest());
   countDr(out.dr);
   return out;
 }

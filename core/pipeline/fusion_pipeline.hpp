@@ -66,6 +66,11 @@ struct PipelineParams {
   double suspension_release_rest_s = 0.25;
   /// See suspension_release_rest_s, m/s.
   double suspension_min_speed_m_s = 0.05;
+  /// A body off the platform (handled, see the platform test) is at rest, and gets its ZUPT, when
+  /// the DR detector's statistic T of the previous sample is below this, in units of the noise
+  /// measured during the alignment (chi-square-like: about 6 on a still body); 0: off. Needs
+  /// thresholds_from_measured_noise and an alignment at rest.
+  double handled_rest_threshold = 20.0;
   /// Longest suspension, s: a body that never stops (or a DR that misses its stops) gets the
   /// accelerometer back after this, so the tilt cannot drift without bound.
   double max_acc_suspension_s = 10.0;
@@ -158,6 +163,8 @@ class FusionPipeline {
   bool onLevelPlatform(const ImuSample& imu);
   /// True if this cycle's accelerometer is suspended (suspend_acc_while_moving).
   bool suspendAccelerometer(const ImuSample& imu);
+  /// True if the DR should take this sample as at rest (handled_rest_threshold).
+  bool handledBodyAtRest() const;
 
   PipelineParams params_;
   ahrs::Ahrs ahrs_;
@@ -175,6 +182,8 @@ class FusionPipeline {
   bool pushed_ = false;              ///< the previous sample had a push's acceleration
   double pushed_since_s_ = 0.0;      ///< start of the current push
   bool ride_ = false;                ///< pushed since the last stop
+  bool on_platform_ = false;         ///< the platform test (with its hold-off) at this sample
+  bool noise_measured_ = false;      ///< the DR's detector sigmas are the measured noise
   PipelineCounters counters_;
 };
 

@@ -146,7 +146,7 @@ TEST_F(EvaluateBroad, MekfBeatsTheBestPublishedFilterOnAverage) {
     inclination += r.inclination_deg;
     worst = std::max(worst, r.total_deg);
     // ZUPT on (nearly) every still sample; the accelerometer never suspended on one.
-    EXPECT_GE(zupt_pct, 94.0) << name;
+    EXPECT_GE(zupt_pct, 95.0) << name;
     EXPECT_EQ(r.suspended_at_still, 0u) << name;
   }
   const double n = static_cast<double>(names_.size());
