@@ -65,9 +65,15 @@ OrientationCsvRead readOrientationCsv(const std::string& path) {
     OrientationRow row;
     row.t_s = v[0];
     const Quat q(v[1], v[2], v[3], v[4]);
-    row.finite = q.coeffs().allFinite() && q.norm() > 0.5 && q.norm() < 1.5;
-    if (row.finite)
+    row.finite = q.coeffs().allFinite();
+    if (row.finite) {
+      // A unit quaternion written with a few digits; anything else is not an orientation.
+      if (std::abs(q.norm() - 1.0) > 0.01) {
+        bad();
+        continue;
+      }
       row.q_nav_body = q.normalized();
+    }
     row.moving = movement != 0.0;
     r.rows.push_back(row);
   }

@@ -23,7 +23,8 @@ struct OrientationCsvRead {
   std::string error;  ///< why the file could not be read (names the path)
   std::vector<OrientationRow> rows;
   bool has_movement = false;
-  std::size_t bad_rows = 0;  ///< rows skipped: missing field, not a number, time not increasing
+  std::size_t bad_rows = 0;  ///< rows skipped: missing field, not a number, time not increasing,
+                             ///< |q| not 1 within 1 %
   std::size_t first_bad_line = 0;
 };
 
