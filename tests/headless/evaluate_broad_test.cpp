@@ -8,6 +8,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QStringList>
+#include <QTemporaryDir>
 
 #include <algorithm>
 #include <cmath>
@@ -58,15 +59,9 @@ class EvaluateBroad : public ::testing::Test {
     names_ = trials();
     if (names_.size() != 12)
       GTEST_SKIP() << "the 12 BROAD recordings are not in " << kBroad;
-    // One folder per test: ctest runs the tests of this file in parallel.
-    dir_ = fs::temp_directory_path() /
-           ("sins_evaluate_broad_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!dir_.empty())
-      fs::remove_all(dir_);
+    // A fresh folder per run: tests of this file run in parallel, and other runs may too.
+    ASSERT_TRUE(tmp_.isValid());
+    dir_ = fs::path(tmp_.path().toStdString());
   }
 
   /// fuse + evaluate one trial; the still-sample statistics from the track's zupt column and
@@ -128,6 +123,7 @@ class EvaluateBroad : public ::testing::Test {
   }
 
   std::vector<std::string> names_;
+  QTemporaryDir tmp_;
   fs::path dir_;
 };
 
