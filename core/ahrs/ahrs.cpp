@@ -270,7 +270,9 @@ GateDecision Ahrs::magGate(const ImuSample& imu, const Eigen::Vector3d& omega,
     return GateDecision::kStale;
   }
   // The body turned by omega*age since the sample: express the field at the IMU time.
-  mag_body = quatFromRotationVector(omega * age).toRotationMatrix().transpose() * m.mag_sensor_uT;
+  // (A sample stamped at the IMU time needs no rotation.)
+  mag_body = age > 0.0 ? (quatFromRotationVector(omega * age).conjugate() * m.mag_sensor_uT).eval()
+                       : m.mag_sensor_uT;
   GateDecision d = GateDecision::kUsed;
   s.mag_after_max_rejection = false;
   if (params_.gates_enabled) {
@@ -392,7 +394,7 @@ void Ahrs::stepSeed(const ImuSample& imu, double dt, bool accelerating, AhrsOutp
     s.seed.q_diag.head<3>().setConstant(w_step * w_step);
     s.seed.q_diag.tail<4>().setConstant(0.25 * gyro_nd * gyro_nd * dt);
     seedPredict(s.seed, dt);
-    s.gravity_lp.propagate(omega, dt);
+    s.gravity_lp.propagate(quatFromRotationVector(omega * dt));
     if (!accelerating)
       s.gravity_lp.filter(imu.acc_body_m_s2, dt);
   }
@@ -454,9 +456,10 @@ void Ahrs::stepMekf(const ImuSample& imu, double dt, bool accelerating, AhrsOutp
     // A MEMS gyro sample is the filtered, decimated rate over the interval that ends at its time
     // stamp, so it is integrated over (t_prev, t]: averaging it with the previous sample delays
     // the attitude by half a step (3 deg of inclination error at 1,400 deg/s on BROAD trial 07).
-    mekfPredict(s.mekf, omega, dt, params_.gyro_noise_density_rad_s_rthz,
+    const Quat dq = quatFromRotationVector(omega * dt);
+    mekfPredict(s.mekf, dq, dt, params_.gyro_noise_density_rad_s_rthz,
                 params_.gyro_bias_random_walk_rad_s2_rthz);
-    s.gravity_lp.propagate(omega, dt);
+    s.gravity_lp.propagate(dq);
     if (!accelerating)  // a suspended accelerometer would put the push into the low-pass
       s.gravity_lp.filter(imu.acc_body_m_s2, dt);
   }

@@ -55,9 +55,8 @@ void GravityLowPass::reset(const Quat& q_nav_body, const Eigen::Vector3d& acc_bo
   acc_lp_inertial.reset(q_nav_body * acc_body);
 }
 
-void GravityLowPass::propagate(const Eigen::Vector3d& omega, double dt) {
-  if (dt > 0.0)
-    q_inertial_body = (q_inertial_body * quatFromRotationVector(omega * dt)).normalized();
+void GravityLowPass::propagate(const Quat& dq) {
+  q_inertial_body = (q_inertial_body * dq).normalized();
 }
 
 void GravityLowPass::filter(const Eigen::Vector3d& acc_body, double dt) {

@@ -40,8 +40,8 @@ struct GravityLowPass {
   /// Starts with I = nav at q_nav_body and the low-pass settled at acc_body (e.g. the alignment's
   /// mean specific force).
   void reset(const Quat& q_nav_body, const Eigen::Vector3d& acc_body_m_s2, double tau_s);
-  /// Propagates I with the bias-free rate omega over dt.
-  void propagate(const Eigen::Vector3d& omega_body_rad_s, double dt_s);
+  /// Propagates I by one step's rotation dq = exp(omega dt / 2) of the bias-free rate.
+  void propagate(const Quat& dq);
   /// Filters one specific-force sample (after propagate for the same step).
   void filter(const Eigen::Vector3d& acc_body_m_s2, double dt_s);
   /// The low-passed specific force in the body frame now, m/s^2.

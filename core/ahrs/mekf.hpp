@@ -17,10 +17,10 @@ struct MekfState {
   Matrix6d P = Matrix6d::Identity() * 1e-4;
 };
 
-/// Integrates omega (bias already removed) over dt and propagates P with gyro noise density
-/// gyro_nd (rad/s/sqrt(Hz)) and bias random walk bias_rw (rad/s^2/sqrt(Hz)).
-void mekfPredict(MekfState& s, const Eigen::Vector3d& omega_rad_s, double dt_s, double gyro_nd,
-                 double bias_rw);
+/// Applies the step rotation dq = exp(omega dt / 2) (omega bias-free; the caller computes it once
+/// for every user of the step) and propagates P over dt with gyro noise density gyro_nd
+/// (rad/s/sqrt(Hz)) and bias random walk bias_rw (rad/s^2/sqrt(Hz)).
+void mekfPredict(MekfState& s, const Quat& dq, double dt_s, double gyro_nd, double bias_rw);
 
 /// Gravity direction: acc_body (any length) against up_nav (unit), isotropic variance var (rad^2).
 void mekfUpdateGravity(MekfState& s, const Eigen::Vector3d& acc_body, const Eigen::Vector3d& up_nav,
