@@ -3,9 +3,11 @@
 #include <QTextStream>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "app/headless/headless.hpp"
 
@@ -38,37 +40,77 @@ std::optional<int> parseCommandLine(QCommandLineParser& parser, const QStringLis
   return std::nullopt;
 }
 
-void appendFixed(std::string& out, double value, int decimals) {
+namespace {
+
+/// "00" "01" ... "99": two digits per division by 100.
+constexpr auto kDigitPairs = [] {
+  std::array<char, 200> t{};
+  for (int i = 0; i < 100; ++i) {
+    t[2 * i] = static_cast<char>('0' + i / 10);
+    t[2 * i + 1] = static_cast<char>('0' + i % 10);
+  }
+  return t;
+}();
+
+/// The digits of units ending at `end`, the point after `decimals` of them and at least one digit
+/// before it ("0.5"); returns the first character.
+template <typename UInt>
+char* digitsRightToLeft(UInt units, int decimals, char* end) {
+  char* d = end;
+  int n = 0;  // digits written
+  while (units >= 100 || n + 2 <= decimals) {
+    const auto pair = static_cast<unsigned>(units % 100);
+    units /= 100;
+    *--d = kDigitPairs[2 * pair + 1];
+    if (++n == decimals)
+      *--d = '.';
+    *--d = kDigitPairs[2 * pair];
+    if (++n == decimals)
+      *--d = '.';
+  }
+  while (units > 0 || n <= decimals) {
+    *--d = static_cast<char>('0' + units % 10);
+    units /= 10;
+    if (++n == decimals)
+      *--d = '.';
+  }
+  return d;
+}
+
+}  // namespace
+
+char* writeFixed(char* p, double value, int decimals) {
   static constexpr double kPow10[] = {1.0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10};
   if (!std::isfinite(value)) {
-    out += std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
-    return;
+    const char* text = std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
+    while (*text != '\0')
+      *p++ = *text++;
+    return p;
   }
   decimals = std::clamp(decimals, 0, 10);
   const double scaled = std::abs(value) * kPow10[decimals];
-  char buf[64];
-  if (scaled >= 9.0e15) {  // beyond exact integers: let to_chars choose
-    const auto r = std::to_chars(buf, buf + sizeof buf, value);
-    out.append(buf, r.ptr);
-    return;
-  }
-  auto units = static_cast<std::uint64_t>(std::llround(scaled));
-  const auto scale = static_cast<std::uint64_t>(kPow10[decimals]);
-  const std::uint64_t whole = units / scale;
-  std::uint64_t frac = units % scale;
+  if (scaled >= 9.0e15)  // beyond exact integers: let to_chars choose
+    return std::to_chars(p, p + kMaxFixedChars, value).ptr;
+  // Round half away from zero (as llround; the difference to the truncation is exact here).
+  auto units = static_cast<std::uint64_t>(scaled);
+  if (scaled - static_cast<double>(units) >= 0.5)
+    ++units;
   if (value < 0 && units != 0)
-    out += '-';
-  const auto r = std::to_chars(buf, buf + sizeof buf, whole);
-  out.append(buf, r.ptr);
-  if (decimals == 0)
-    return;
-  out += '.';
-  char digits[16];
-  for (int i = decimals - 1; i >= 0; --i) {
-    digits[i] = static_cast<char>('0' + frac % 10);
-    frac /= 10;
-  }
-  out.append(digits, static_cast<std::size_t>(decimals));
+    *p++ = '-';
+  char digits[24];
+  char* const end = digits + sizeof digits;
+  // 32-bit arithmetic (cheaper divisions) for the usual magnitudes.
+  const char* d = units <= 0xffffffffu
+                      ? digitsRightToLeft(static_cast<std::uint32_t>(units), decimals, end)
+                      : digitsRightToLeft(units, decimals, end);
+  const auto len = static_cast<std::size_t>(end - d);
+  std::memcpy(p, d, len);
+  return p + len;
+}
+
+void appendFixed(std::string& out, double value, int decimals) {
+  char buf[kMaxFixedChars];
+  out.append(buf, writeFixed(buf, value, decimals));
 }
 
 }  // namespace sins::headless

@@ -21,8 +21,14 @@ int fail(const QString& command, const std::string& message);
 std::optional<int> parseCommandLine(QCommandLineParser& parser, const QStringList& args,
                                     const QString& command, const QString& usage);
 
-/// Appends `value` with `decimals` digits after the point (fast fixed-point formatting; NaN/Inf
-/// written as nan/inf; large magnitudes fall back to exponent notation).
+/// Most characters writeFixed writes for one value.
+inline constexpr int kMaxFixedChars = 32;
+/// Writes `value` at p with `decimals` (0-10) digits after the point, rounded half away from zero
+/// (fast fixed-point formatting through std::to_chars for the integer part; NaN/Inf written as
+/// nan/inf; magnitudes beyond 9e15 units fall back to to_chars' shortest round trip). Returns
+/// the end; at most kMaxFixedChars characters.
+char* writeFixed(char* p, double value, int decimals);
+/// writeFixed appended to a string.
 void appendFixed(std::string& out, double value, int decimals);
 
 }  // namespace sins::headless

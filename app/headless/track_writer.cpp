@@ -10,16 +10,20 @@
 namespace sins::headless {
 namespace {
 
-void add(std::string& out, double v, int decimals) {
-  appendFixed(out, v, decimals);
-  out += ',';
+/// One row is formatted into a stack buffer and appended once (no per-number string growth).
+constexpr int kColumns = 35;
+constexpr int kMaxRowChars = kColumns * (kMaxFixedChars + 1) + 1;
+
+char* add(char* p, double v, int decimals) {
+  p = writeFixed(p, v, decimals);
+  *p++ = ',';
+  return p;
 }
 
-void addInt(std::string& out, unsigned v) {
-  char buf[16];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
-  out += ',';
+char* addInt(char* p, unsigned v) {
+  p = std::to_chars(p, p + 16, v).ptr;
+  *p++ = ',';
+  return p;
 }
 
 QJsonArray vec(const Eigen::Vector3d& v) {
@@ -40,36 +44,41 @@ std::string trackCsvHeader() {
          "bgz\n";
 }
 
+// Decimals per column (documented in docs/headless.md): t 6 (1 us), q 9, Euler 4 (1e-4 deg), DCM
+// 9, position and velocity 6 (1 um, 1 um/s), gyro bias 9 (1e-9 rad/s).
 void appendTrackRow(std::string& out, const pipeline::FusionSample& s) {
   const auto& a = s.ahrs;
-  add(out, s.t_s, 6);
-  add(out, a.q_nav_body.w(), 9);
-  add(out, a.q_nav_body.x(), 9);
-  add(out, a.q_nav_body.y(), 9);
-  add(out, a.q_nav_body.z(), 9);
-  add(out, a.euler.roll_rad * kRadToDeg, 4);
-  add(out, a.euler.pitch_rad * kRadToDeg, 4);
-  add(out, a.euler.yaw_rad * kRadToDeg, 4);
+  char row[kMaxRowChars];
+  char* p = row;
+  p = add(p, s.t_s, 6);
+  p = add(p, a.q_nav_body.w(), 9);
+  p = add(p, a.q_nav_body.x(), 9);
+  p = add(p, a.q_nav_body.y(), 9);
+  p = add(p, a.q_nav_body.z(), 9);
+  p = add(p, a.euler.roll_rad * kRadToDeg, 4);
+  p = add(p, a.euler.pitch_rad * kRadToDeg, 4);
+  p = add(p, a.euler.yaw_rad * kRadToDeg, 4);
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c)
-      add(out, a.C_nav_body(r, c), 9);
+      p = add(p, a.C_nav_body(r, c), 9);
   for (int i = 0; i < 3; ++i)
-    add(out, s.dr.pos_nav_m[i], 6);
+    p = add(p, s.dr.pos_nav_m[i], 6);
   for (int i = 0; i < 3; ++i)
-    add(out, s.dr.vel_nav_m_s[i], 6);
-  addInt(out, a.aligned ? 1u : 0u);
-  addInt(out, s.dr_active ? 1u : 0u);
-  addInt(out, static_cast<unsigned>(a.acc_gate));
-  addInt(out, static_cast<unsigned>(a.mag_gate));
-  addInt(out, a.acc_used ? 1u : 0u);
-  addInt(out, a.mag_used ? 1u : 0u);
-  addInt(out, a.at_rest ? 1u : 0u);
-  addInt(out, s.dr.zupt ? 1u : 0u);
-  addInt(out, s.dr.zupt_rules);
-  add(out, a.gyro_bias_rad_s.x(), 9);
-  add(out, a.gyro_bias_rad_s.y(), 9);
-  appendFixed(out, a.gyro_bias_rad_s.z(), 9);
-  out += '\n';
+    p = add(p, s.dr.vel_nav_m_s[i], 6);
+  p = addInt(p, a.aligned ? 1u : 0u);
+  p = addInt(p, s.dr_active ? 1u : 0u);
+  p = addInt(p, static_cast<unsigned>(a.acc_gate));
+  p = addInt(p, static_cast<unsigned>(a.mag_gate));
+  p = addInt(p, a.acc_used ? 1u : 0u);
+  p = addInt(p, a.mag_used ? 1u : 0u);
+  p = addInt(p, a.at_rest ? 1u : 0u);
+  p = addInt(p, s.dr.zupt ? 1u : 0u);
+  p = addInt(p, s.dr.zupt_rules);
+  p = add(p, a.gyro_bias_rad_s.x(), 9);
+  p = add(p, a.gyro_bias_rad_s.y(), 9);
+  p = add(p, a.gyro_bias_rad_s.z(), 9);
+  p[-1] = '\n';  // the last column's comma
+  out.append(row, p);
 }
 
 void TrackStats::add(const pipeline::FusionSample& s) {
