@@ -97,9 +97,13 @@ void seedPredict(SeedEkfState& s, double dt_s) {
   Matrix7d AP;
   AP.topRows<3>() = s.P.topRows<3>();
   AP.bottomRows<4>() = B * s.P.topRows<3>() + D * s.P.bottomRows<4>();
+  // (A P A^T) = (A P) A^T: the left block columns are those of A P; of the right ones only the
+  // lower block is computed, the upper one is the transpose of the lower-left (symmetry).
   Matrix7d P;
   P.leftCols<3>() = AP.leftCols<3>();
-  P.rightCols<4>() = AP.leftCols<3>() * B.transpose() + AP.rightCols<4>() * D.transpose();
+  P.bottomRightCorner<4, 4>().noalias() = AP.bottomLeftCorner<4, 3>() * B.transpose();
+  P.bottomRightCorner<4, 4>().noalias() += AP.bottomRightCorner<4, 4>() * D.transpose();
+  P.topRightCorner<3, 4>() = P.bottomLeftCorner<4, 3>().transpose();
   P.diagonal() += s.q_diag;
   s.P = P;
   symmetrise(s.P);
