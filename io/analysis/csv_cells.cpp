@@ -32,6 +32,20 @@ bool parseCsvNumber(std::string_view cell, double* value) {
   return end == text.c_str() + text.size();
 }
 
+bool openCsvWithHeader(const std::string& path, std::string_view needed, std::ifstream* in,
+                       std::string* header_line, std::string* error) {
+  in->open(path);
+  if (!*in) {
+    *error = "cannot open " + path;
+    return false;
+  }
+  if (!std::getline(*in, *header_line)) {
+    *error = path + ": empty file (a header row " + std::string(needed) + " is needed)";
+    return false;
+  }
+  return true;
+}
+
 std::size_t csvColumn(const std::vector<std::string_view>& header, std::string_view name) {
   for (std::size_t i = 0; i < header.size(); ++i)
     if (header[i] == name)

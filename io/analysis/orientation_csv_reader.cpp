@@ -11,34 +11,22 @@ namespace sins::io {
 
 OrientationCsvRead readOrientationCsv(const std::string& path) {
   OrientationCsvRead r;
-  std::ifstream in(path);
-  if (!in) {
-    r.error = "cannot open " + path;
-    return r;
-  }
+  std::ifstream in;
   std::string line;
-  if (!std::getline(in, line)) {
-    r.error = path + ": empty file (a header row t,qw,qx,qy,qz is needed)";
+  if (!openCsvWithHeader(path, "t,qw,qx,qy,qz", &in, &line, &r.error))
     return r;
-  }
   const auto header = splitCsvCells(line);
   constexpr std::array<std::string_view, 5> kNames{"t", "qw", "qx", "qy", "qz"};
   std::array<std::size_t, 5> col{};
   for (std::size_t k = 0; k < kNames.size(); ++k) {
-    col[k] = header.size();
-    for (std::size_t i = 0; i < header.size(); ++i)
-      if (header[i] == kNames[k])
-        col[k] = i;
+    col[k] = csvColumn(header, kNames[k]);
     if (col[k] == header.size()) {
       r.error = path + ": no column '" + std::string(kNames[k]) +
                 "' in the header (t,qw,qx,qy,qz needed)";
       return r;
     }
   }
-  std::size_t movement_col = header.size();
-  for (std::size_t i = 0; i < header.size(); ++i)
-    if (header[i] == "movement")
-      movement_col = i;
+  const std::size_t movement_col = csvColumn(header, "movement");
   r.has_movement = movement_col < header.size();
 
   std::size_t line_no = 1;

@@ -9,16 +9,10 @@ namespace sins::io {
 
 PositionCsvRead readPositionCsv(const std::string& path) {
   PositionCsvRead r;
-  std::ifstream in(path);
-  if (!in) {
-    r.error = "cannot open " + path;
-    return r;
-  }
+  std::ifstream in;
   std::string line;
-  if (!std::getline(in, line)) {
-    r.error = path + ": empty file (a header row t,px,py[,pz] is needed)";
+  if (!openCsvWithHeader(path, "t,px,py[,pz]", &in, &line, &r.error))
     return r;
-  }
   const auto header = splitCsvCells(line);
   const std::size_t n = header.size();
   const std::size_t col_t = csvColumn(header, "t");

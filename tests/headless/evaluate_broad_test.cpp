@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "app/headless/headless.hpp"
+#include "io/analysis/csv_cells.hpp"
 #include "io/analysis/orientation_csv_reader.hpp"
 
 namespace sins::headless {
@@ -95,15 +96,10 @@ class EvaluateBroad : public ::testing::Test {
     std::ifstream in(track);
     std::string line;
     std::getline(in, line);
-    std::vector<std::string> header;
-    for (std::size_t s = 0, c; s <= line.size(); s = c + 1) {
-      c = std::min(line.find(',', s), line.size());
-      header.push_back(line.substr(s, c - s));
-    }
-    const auto col = [&](const char* n) {
-      return static_cast<std::size_t>(std::find(header.begin(), header.end(), n) - header.begin());
-    };
-    const std::size_t zupt_col = col("zupt"), acc_gate_col = col("acc_gate");
+    const std::string header_line = line;
+    const auto header = io::splitCsvCells(header_line);
+    const std::size_t zupt_col = io::csvColumn(header, "zupt");
+    const std::size_t acc_gate_col = io::csvColumn(header, "acc_gate");
     ASSERT_LT(zupt_col, header.size());
     ASSERT_LT(acc_gate_col, header.size());
     std::size_t k = 0;
@@ -111,11 +107,8 @@ class EvaluateBroad : public ::testing::Test {
       const bool still = !ref.rows[k++].moving;
       if (!still)
         continue;
-      std::vector<std::string> cells;
-      for (std::size_t s = 0, c; s <= line.size(); s = c + 1) {
-        c = std::min(line.find(',', s), line.size());
-        cells.push_back(line.substr(s, c - s));
-      }
+      const auto cells = io::splitCsvCells(line);
+      ASSERT_LT(std::max(zupt_col, acc_gate_col), cells.size()) << line;
       ++r->still;
       r->zupt_at_still += cells[zupt_col] == "1";
       r->suspended_at_still += cells[acc_gate_col] == "11";  // suspended (docs/headless.md)
