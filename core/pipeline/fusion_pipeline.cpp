@@ -99,7 +99,6 @@ bool FusionPipeline::suspendAccelerometer(const ImuSample& imu) {
   if (!params_.suspend_acc_while_moving || params_.ahrs.mode != ahrs::AhrsMode::kMekf ||
       !dr_started_)
     return false;
-  const bool level = on_platform_;
   // Pushed: no ZUPT and a horizontal acceleration the accelerometer would take for tilt. A still
   // (or vibrating) body has none, so it keeps its gravity reference through a late ZUPT; a
   // steady-speed ride has none either, and there the accelerometer does see gravity alone.
@@ -117,7 +116,7 @@ bool FusionPipeline::suspendAccelerometer(const ImuSample& imu) {
   const bool long_push = pushed && imu.t_s - pushed_since_s_ >= params_.suspension_min_push_s;
   // A ride happens on the platform: leaving it (a hand lifts and turns the body) ends the ride,
   // so a body put down after being handled is not taken for one that rides on.
-  if (!level) {
+  if (!on_platform_) {
     if (ride_ || long_push)
       ++counters_.acc_off_platform;
     ride_ = false;
@@ -132,17 +131,16 @@ bool FusionPipeline::suspendAccelerometer(const ImuSample& imu) {
   if (last_dr_.zupt ||
       (resting && !pushed && last_dr_.vel_nav_m_s.norm() < params_.suspension_min_speed_m_s))
     ride_ = false;
-  const bool suspend = ride_;
-  if (suspend && !suspended_)
+  if (ride_ && !suspended_)
     suspended_since_s_ = imu.t_s;
-  if (suspend && imu.t_s - suspended_since_s_ > params_.max_acc_suspension_s) {
+  if (ride_ && imu.t_s - suspended_since_s_ > params_.max_acc_suspension_s) {
     ++counters_.acc_suspension_expired;
     return false;  // suspended_ stays true: the accelerometer stays in until the next stop
   }
-  suspended_ = suspend;
-  if (suspend)
+  suspended_ = ride_;
+  if (ride_)
     ++counters_.acc_suspended;
-  return suspend;
+  return ride_;
 }
 
 FusionSample FusionPipeline::processImu(const ImuSample& imu) {
