@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
@@ -108,6 +109,53 @@ TEST_F(EvaluateTrack, RefusesABadReferenceAndWritesNothing) {
             kExitError);
   EXPECT_FALSE(QFile::exists(path("e.json")));
   EXPECT_EQ(run({"evaluate", "--track", path("track.csv"), "--plot", path("e.svg")}), kExitError);
+}
+
+TEST_F(EvaluateTrack, OrientationErrorOfAKnownOffsetAndItsPhases) {
+  // The track is identity; the reference is turned 2 deg about up while moving and tilted 1 deg
+  // about x while still: heading 2 deg over the moving rows, inclination 1 deg over the still.
+  writeSquare(path("track.csv"), 0, 0.0, 0.0, 0.0, 0.0, 0.0);
+  {
+    std::ofstream out(path("truth.csv").toStdString());
+    out.precision(12);
+    out << "t,qw,qx,qy,qz,movement\n";
+    const double h = 0.5 * 2.0 * kDegToRad, i = 0.5 * 1.0 * kDegToRad;
+    for (int k = 0; k <= 400; ++k) {
+      const bool moving = k >= 100;
+      out << 0.1 * k << "," << (moving ? std::cos(h) : std::cos(i)) << ","
+          << (moving ? 0.0 : std::sin(i)) << ",0," << (moving ? std::sin(h) : 0.0) << ","
+          << (moving ? 1 : 0) << "\n";
+    }
+  }
+  ASSERT_EQ(run({"evaluate", "--track", path("track.csv"), "--truth", path("truth.csv"),
+                 "--summary", path("e.json"), "--plot", path("e.svg")}),
+            kExitOk);
+  const QJsonObject o = readJson(path("e.json"));
+  const QJsonObject moving = o["moving"].toObject(), still = o["still"].toObject();
+  EXPECT_NEAR(moving["heading_deg"].toDouble(), 2.0, 1e-6);
+  EXPECT_NEAR(moving["inclination_deg"].toDouble(), 0.0, 1e-6);
+  EXPECT_NEAR(still["inclination_deg"].toDouble(), 1.0, 1e-6);
+  EXPECT_NEAR(still["heading_deg"].toDouble(), 0.0, 1e-6);
+  EXPECT_EQ(moving["samples"].toInt(), 301);
+  EXPECT_EQ(o["phases"].toArray().size(), 2);
+  QFile svg(path("e.svg"));
+  ASSERT_TRUE(svg.open(QIODevice::ReadOnly));
+  EXPECT_TRUE(svg.readAll().startsWith("<svg"));
+}
+
+TEST_F(EvaluateTrack, RefusesABadTruthAndWritesNothing) {
+  writeSquare(path("track.csv"), 0, 0.0, 0.0, 0.0, 0.0, 0.0);
+  { std::ofstream(path("noqz.csv").toStdString()) << "t,qw,qx,qy\n0,1,0,0\n"; }
+  EXPECT_EQ(run({"evaluate", "--track", path("track.csv"), "--truth", path("noqz.csv"), "--summary",
+                 path("e.json")}),
+            kExitError);
+  EXPECT_FALSE(QFile::exists(path("e.json")));
+  // A reference whose times never meet the track's: nothing to evaluate, said so.
+  { std::ofstream(path("late.csv").toStdString()) << "t,qw,qx,qy,qz\n100,1,0,0,0\n101,1,0,0,0\n"; }
+  EXPECT_EQ(run({"evaluate", "--track", path("track.csv"), "--truth", path("late.csv"), "--summary",
+                 path("e.json")}),
+            kExitError);
+  EXPECT_FALSE(QFile::exists(path("e.json")));
 }
 
 }  // namespace
